@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(spg VERSION 0.1.0 DESCRIPTION "Stiffness-aware soft pneumatic gripper service" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPG_WERROR "Treat compiler warnings as errors" OFF)
+option(SPG_BUILD_TESTS "Build the test suite" ON)
+option(SPG_BUILD_BENCHMARKS "Build the benchmarks" ON)
+set(SPG_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+
+# Warnings for our own targets only (generated code is compiled without them).
+add_library(spg_warnings INTERFACE)
+target_compile_options(spg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
+if(SPG_WERROR)
+  target_compile_options(spg_warnings INTERFACE -Werror)
+endif()
+
+if(SPG_SANITIZE)
+  add_compile_options(-fsanitize=${SPG_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SPG_SANITIZE})
+endif()
+
+# Every dependency comes from Debian 12 packages (deploy/setup.sh).
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco)
+find_package(Protobuf REQUIRED)           # module mode: Debian 12's CONFIG files are incomplete
+find_package(gRPC CONFIG REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(SQLite3 REQUIRED)
+# Debian's interpreter: python3-grpcio and python3-protobuf are installed for it.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with Debian's grpcio")
+find_package(Python3 COMPONENTS Interpreter)
+
+set(SPG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The study's shared docs and data")
+
+add_subdirectory(core)
+add_subdirectory(drivers)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(clients)
+
+if(SPG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,17 @@
+# spg_core: the science. std, Eigen and OpenCV math only: no I/O, clocks or transport.
+set(SPG_CORE_SOURCES spa_model.cpp spa_fit.cpp default_model.cpp sensing.cpp planner.cpp classify.cpp)
+set(_srcs "")
+foreach(s ${SPG_CORE_SOURCES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${s})
+    list(APPEND _srcs src/${s})
+  endif()
+endforeach()
+add_library(spg_core ${_srcs} include/spg/core/error.hpp)
+target_include_directories(spg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spg_core PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE spg_warnings)
+set_target_properties(spg_core PROPERTIES POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE CXX)
+
+# Vision (stereo calibration, detection, triangulation, renderer): library spg_vision.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/vision/CMakeLists.txt)
+  add_subdirectory(src/vision)
+endif()

@@ -1,0 +1,61 @@
+#pragma once
+// Stiffness-aware grasp planning (method.md section 6): predictions over pressure from a sensed
+// profile, their inversion for a target, and a closed-loop correction step.
+#include <vector>
+
+#include "spg/core/sensing.hpp"
+
+namespace spg {
+
+struct GraspPrediction {
+  double pressure_kpa = 0.0;
+  double deformation_mm = 0.0;
+  double force_n = 0.0;
+};
+
+/// Monotone (Fritsch-Carlson) interpolation over pressure of deformation and force from the
+/// profile's points (0 kPa at rest plus accepted steps).
+class GraspPlanner {
+ public:
+  /// Throws FailedPrecondition ("PROFILE_UNUSABLE") with fewer than two usable points.
+  explicit GraspPlanner(const StiffnessProfile& profile);
+
+  double min_pressure_kpa() const;
+  double max_pressure_kpa() const;
+  double max_force_n() const;
+  double max_deformation_mm() const;
+
+  /// Throws OutOfRange ("PRESSURE_OUT_OF_RANGE") outside the swept range.
+  GraspPrediction predict(double pressure_kpa) const;
+  /// Smallest pressure reaching the target. Throws OutOfRange ("TARGET_UNREACHABLE", lo, hi)
+  /// and InvalidArgument on NaN / negative targets.
+  GraspPrediction for_force(double force_n) const;
+  GraspPrediction for_deformation(double deformation_mm) const;
+
+ private:
+  std::vector<double> p_, d_, f_;
+};
+
+enum class TargetKind { kForce, kDeformation };
+
+struct ClosedLoopOptions {
+  double max_step_kpa = 10.0;   ///< bound on |next - applied|
+  double tolerance_n = 0.02;    ///< force tolerance for "converged"
+  double tolerance_mm = 0.05;   ///< deformation tolerance for "converged"
+};
+
+struct ClosedLoopStep {
+  double next_pressure_kpa = 0.0;
+  double measured_force_n = 0.0;        ///< from the model at the measured deflection
+  double measured_deformation_mm = 0.0;
+  double error = 0.0;                   ///< target - measured, in the target's unit
+  bool converged = false;
+};
+
+/// From the deflection measured at the applied pressure, the next pressure toward the target.
+ClosedLoopStep closed_loop_step(TargetKind kind, double target, double applied_pressure_kpa,
+                                double measured_deflection_mm, double gap_mm,
+                                const SpaModel& model, const GraspPlanner& planner,
+                                const ClosedLoopOptions& options = {});
+
+}  // namespace spg

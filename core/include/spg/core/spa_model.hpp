@@ -1,0 +1,103 @@
+#pragma once
+// SPA (soft pneumatic actuator) model: per calibrated pressure a line F = a * deflection + b,
+// fitted by QR least squares on the linear regime, with 95 % bounds and outlier reports.
+// Between calibrated pressures a and b are interpolated linearly in pressure (documented in
+// docs/model.md). Pure: no I/O; (de)serialisation works on strings.
+#include <string>
+#include <vector>
+
+namespace spg {
+
+/// One blocked-force calibration reading.
+struct CalibrationPoint {
+  double deflection_mm = 0.0;  ///< imposed tip deflection toward the object
+  double pressure_kpa = 0.0;   ///< input pressure
+  double force_n = 0.0;        ///< steady tip force on the load cell
+};
+
+/// A calibration point left out of the fit, with a stable reason
+/// ("NO_CONTACT" for a zero force, "OUTLIER" for a residual outlier, "NON_FINITE", "DUPLICATE").
+struct RejectedPoint {
+  CalibrationPoint point;
+  std::string reason;
+  std::string detail;  ///< human text with the numbers (e.g. studentized residual)
+};
+
+/// The fitted line at one calibrated pressure.
+struct SpaLine {
+  double pressure_kpa = 0.0;
+  double slope_n_per_mm = 0.0;      ///< a
+  double intercept_n = 0.0;         ///< b
+  double slope_ci95_n_per_mm = 0.0; ///< half width of the 95 % confidence interval of a
+  double intercept_ci95_n = 0.0;    ///< half width of the 95 % confidence interval of b
+  double rmse_n = 0.0;              ///< root mean square residual of the points used
+  int points_used = 0;
+};
+
+struct FitOptions {
+  /// Outlier rule: a point whose externally studentized residual exceeds this is rejected,
+  /// one at a time (largest first), refitting after each rejection.
+  double outlier_t = 4.0;
+  int min_points_per_pressure = 3;
+};
+
+class SpaModel {
+ public:
+  SpaModel() = default;
+  /// Lines must have distinct finite pressures; they are sorted by pressure. Throws InvalidArgument.
+  explicit SpaModel(std::vector<SpaLine> lines, std::string name = {});
+
+  const std::vector<SpaLine>& lines() const noexcept { return lines_; }
+  const std::string& name() const noexcept { return name_; }
+  void set_name(std::string name) { name_ = std::move(name); }
+  bool empty() const noexcept { return lines_.empty(); }
+  double min_pressure_kpa() const;
+  double max_pressure_kpa() const;
+  static constexpr double kMaxDeflectionMm = 10.0;
+
+  /// Line (a, b and bounds) at any pressure in range, interpolated between calibrated pressures.
+  /// Throws OutOfRange ("PRESSURE_OUT_OF_RANGE") outside [min, max] pressure.
+  SpaLine line_at(double pressure_kpa) const;
+  /// Tip force at (deflection, pressure). Throws OutOfRange ("DEFLECTION_OUT_OF_RANGE" outside
+  /// 0..10 mm, "PRESSURE_OUT_OF_RANGE"), InvalidArgument on NaN.
+  double force_n(double deflection_mm, double pressure_kpa) const;
+  /// Half width of the 95 % band of the force at (deflection, pressure), from the line's bounds.
+  double force_ci95_n(double deflection_mm, double pressure_kpa) const;
+  /// Deflection at which the tip force equals force_n at this pressure (0..10 mm or OutOfRange).
+  double deflection_mm(double force_n, double pressure_kpa) const;
+  /// Pressure at which the tip delivers force_n at deflection_mm (in range or OutOfRange).
+  double pressure_kpa(double deflection_mm, double force_n) const;
+  /// Free-tip deflection (force 0) at this pressure, clamped to 0..10 mm.
+  double free_deflection_mm(double pressure_kpa) const;
+
+  /// Documented text format (see docs/model.md). Round-trips exactly to 9 significant digits.
+  std::string to_text() const;
+  static SpaModel from_text(const std::string& text);  ///< Throws InvalidArgument with line number.
+
+ private:
+  std::vector<SpaLine> lines_;
+  std::string name_;
+};
+
+/// Left and right actuator models (identical for a symmetric gripper).
+struct GripperModel {
+  SpaModel left;
+  SpaModel right;
+};
+
+struct FitResult {
+  SpaModel model;
+  std::vector<RejectedPoint> rejected;
+};
+
+/// Fits one line per distinct pressure. Throws InvalidArgument ("EMPTY_TABLE", "NON_FINITE",
+/// "NEGATIVE_PRESSURE", "TOO_FEW_POINTS" naming the pressure, ...). Input order does not matter.
+FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOptions& options = {});
+
+/// Parses a calibration table `delta_s_mm,pressure_kpa,force_n` ('#' comments, header required).
+std::vector<CalibrationPoint> parse_calibration_csv(const std::string& text);
+
+/// The shipped default: SRT M3064 fitted from the study's Table 4 (embedded, see docs/model.md).
+const SpaModel& default_srt_m3064_model();
+
+}  // namespace spg

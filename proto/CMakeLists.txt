@@ -1,0 +1,6 @@
+# proto/: the gRPC API (spg/v1, versioned package whose folder mirrors it) and the DDS IDL (dds/).
+foreach(sub spg/v1 dds)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
