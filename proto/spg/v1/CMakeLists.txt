@@ -1,0 +1,33 @@
+# spg_proto: the generated C++ messages and gRPC stubs of package spg.v1 (no project warnings).
+set(SPG_PROTO_FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/error.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/model.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/profile.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto)
+
+add_library(spg_proto STATIC ${SPG_PROTO_FILES})
+set(SPG_PROTO_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
+file(MAKE_DIRECTORY ${SPG_PROTO_GEN_DIR})
+# CMake 3.25's protobuf_generate puts -I ${CMAKE_CURRENT_SOURCE_DIR} first and derives the output
+# sub-folder from it. The files must be compiled relative to proto/ (so that "spg/v1/model.proto" is
+# one file, whoever imports it, and the descriptors carry their package path), so run it in a
+# function scope whose CMAKE_CURRENT_SOURCE_DIR is proto/.
+function(spg_proto_generate)
+  set(CMAKE_CURRENT_SOURCE_DIR ${PROJECT_SOURCE_DIR}/proto)
+  protobuf_generate(TARGET spg_proto LANGUAGE cpp
+    IMPORT_DIRS ${PROJECT_SOURCE_DIR}/proto
+    PROTOC_OUT_DIR ${SPG_PROTO_GEN_DIR})
+  protobuf_generate(TARGET spg_proto LANGUAGE grpc
+    PLUGIN protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
+    GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
+    IMPORT_DIRS ${PROJECT_SOURCE_DIR}/proto
+    PROTOC_OUT_DIR ${SPG_PROTO_GEN_DIR})
+endfunction()
+spg_proto_generate()
+target_include_directories(spg_proto PUBLIC ${SPG_PROTO_GEN_DIR})
+target_link_libraries(spg_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+set_target_properties(spg_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# For clients that generate their own stubs (e.g. Python): where the .proto files live.
+set(SPG_PROTO_ROOT ${PROJECT_SOURCE_DIR}/proto CACHE INTERNAL "Import root of the spg .proto files")
+set(SPG_PROTO_FILES ${SPG_PROTO_FILES} CACHE INTERNAL "The spg.v1 .proto files")
