@@ -1,0 +1,150 @@
+#pragma once
+// The mock gripper: a physical simulation with ground truth (docs/drivers.md).
+//
+// - Two SPAs whose tip force follows an SpaModel line F = a(P) * d + b(P) (per side scaled and
+//   offset for asymmetry). Outside the model's calibrated 0..10 mm the line is extended; below the
+//   lowest calibrated pressure b is scaled toward 0 at 0 kPa (a kept), so 0 kPa rests at d = 0.
+// - A regulator with first-order pressure dynamics (time constant, Gaussian sensor noise, sensor
+//   resolution). Integrated analytically over simulated time.
+// - An object between the tips: one of the study's four tubes (compression test table embedded in
+//   drivers/src/mock/tubes.cpp), a linear spring, or none. Each side's static equilibrium:
+//   free tip: F_S(d, P) = 0; touching: F_S(d, P) = F_O(d - G). Tips cannot pass the midline
+//   (half the rest tip distance): there the motion is bounded.
+// - A stereo camera: scene built from the true geometry (tips on the x axis of camera 1, at
+//   depth_mm, moving toward each other), returned as projected observations (exact + pixel noise)
+//   or images rendered by the synthetic renderer.
+// - A calibration rig on one side: a stage blocks that tip at an imposed deflection; a load cell
+//   reads max(0, F_S) with noise and resolution (the tip leaves the load cell when F_S < 0).
+// - Faults by configuration (fault_* keys) or at run time (inject()).
+// - Simulated time = real time since construction * time_scale; every call advances it.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spg/core/spa_model.hpp"
+#include "spg/drivers/driver.hpp"
+#include "spg/drivers/params.hpp"
+#include "spg/vision/types.hpp"
+
+namespace spg::drivers {
+
+enum class MockObject { kNone, kThin, kSlim, kMedium, kThick, kSpring };
+enum class MockCamera { kNone, kObservations, kImages };
+
+/// Every field is a parameter key of the same name (docs/drivers.md lists them with defaults).
+struct MockConfig {
+  double time_scale = 1.0;             ///< simulated seconds per real second
+  unsigned seed = 1;
+  // Regulator.
+  double min_pressure_kpa = 0.0;
+  double max_pressure_kpa = 100.0;
+  double pressure_resolution_kpa = 0.1;
+  double pressure_tau_s = 0.3;         ///< first-order time constant
+  double pressure_noise_kpa = 0.1;     ///< 1-sigma sensor noise
+  // SPAs.
+  std::string model_file;              ///< SpaModel text file; empty: default_srt_m3064_model()
+  double left_force_scale = 1.0;       ///< F_left = scale * F_model + offset
+  double left_force_offset_n = 0.0;
+  double right_force_scale = 1.0;
+  double right_force_offset_n = 0.0;
+  // Object.
+  MockObject object = MockObject::kMedium;
+  double object_width_mm = 20.9;
+  double gap_mm = 1.4;                 ///< rest gap G per side (same both sides)
+  double spring_stiffness_n_per_mm = 0.5;
+  double rest_tip_distance_mm = 23.7;  ///< used only when object = none
+  // Camera.
+  MockCamera camera = MockCamera::kObservations;
+  double depth_mm = 190.0;             ///< tips' depth in camera 1
+  double pixel_noise_px = 0.1;         ///< 1-sigma, observations and rendered images
+  double image_noise = 2.0;            ///< grey-level noise of rendered images (1-sigma)
+  double occlusion_deformation_mm = 4.0;  ///< tips sink into the object beyond this deformation
+  std::string calibration_file;        ///< empty: vision::study_calibration()
+  // Rig.
+  bool rig = true;
+  std::string rig_side = "left";
+  double rig_max_deflection_mm = 10.0;
+  double rig_speed_mm_per_s = 2.0;
+  double load_cell_noise_n = 0.002;    ///< 1-sigma
+  double load_cell_resolution_n = 0.001;
+  // Faults present from the start.
+  bool fault_camera_lost = false;
+  bool fault_sensor_stuck = false;
+  double fault_leak_kpa_per_s = 0.0;   ///< pressure sags at this rate after reaching the command
+  double fault_slow_settling = 1.0;    ///< factor on the time constant
+  double fault_rig_stall_mm = kNaN;    ///< the stage stalls at this deflection
+
+  /// Throws InvalidArgument ("UNKNOWN_PARAMETER", "INVALID_PARAMETER") naming the key.
+  static MockConfig from_params(const DriverParams& params);
+  static std::vector<std::string> keys();
+};
+
+enum class MockFault { kCameraLost, kSensorStuck, kLeak, kSlowSettling, kRigStall };
+
+/// One side's truth.
+struct MockSideTruth {
+  double deflection_mm = 0.0;   ///< tip deflection toward the object
+  double force_n = 0.0;         ///< SPA tip force (= object force when touching)
+  double deformation_mm = 0.0;  ///< delta_O = deflection - gap when touching, else 0
+  bool touching = false;
+  bool at_midline = false;      ///< motion bounded by the midline
+  double gap_mm = 0.0;
+  cv::Vec3d tip_mm;             ///< in camera 1's frame
+  cv::Vec3d edge_mm;            ///< object's outer edge on this side (deformed)
+};
+
+struct MockTruth {
+  double sim_time_s = 0.0;
+  double commanded_kpa = 0.0;
+  double true_pressure_kpa = 0.0;
+  double object_width_mm = kNaN;     ///< NaN without object
+  double rest_tip_distance_mm = 0.0;
+  double tip_distance_mm = 0.0;
+  MockSideTruth left;
+  MockSideTruth right;
+  double rig_position_mm = kNaN;     ///< NaN: stage not engaged
+};
+
+class MockDriver final : public Driver {
+ public:
+  explicit MockDriver(MockConfig config);
+  ~MockDriver() override;
+
+  std::string kind() const override { return "mock"; }
+  Capabilities capabilities() const override;
+  std::optional<vision::StereoCalibration> calibration() const override;
+
+  /// Simulated steady clock: steady_clock at construction + elapsed real time * time_scale.
+  int64_t now_ns() const override;
+  /// Sleeps seconds / time_scale of real time (seconds in simulated time).
+  void sleep_for_s(double seconds) const override;
+
+  // Test hooks (thread safe).
+  MockTruth truth() const;
+  const MockConfig& config() const noexcept;
+  /// The SPA model the mock's left / right actuators follow (before per-side scale and offset).
+  const SpaModel& model() const;
+  /// Turns a fault on at run time. value: leak rate (kPa/s), settling factor, stall
+  /// deflection (mm); ignored for camera lost / sensor stuck.
+  void inject(MockFault fault, double value = 0.0);
+  void clear_faults();
+  /// True equilibrium for one side at a pressure (no dynamics, no noise): for hand checks.
+  MockSideTruth solve_side(bool left, double pressure_kpa) const;
+
+ protected:
+  Status do_configure() override;
+  Status do_activate() override;
+  Status do_deactivate() override;
+  Status do_set_pressure_kpa(double pressure_kpa) override;
+  Result<double> do_read_pressure_kpa() override;
+  Status do_vent() override;
+  Result<Frame> do_capture() override;
+  Status do_rig_move_to_mm(double deflection_mm) override;
+  Result<double> do_rig_read_force_n() override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace spg::drivers
