@@ -1,0 +1,118 @@
+#pragma once
+// DDS telemetry of spgd (issue 6): gripper state at a fixed rate, stiffness profiles and operation
+// events on Eclipse Cyclone DDS, keyed by gripper id (types: proto/dds/telemetry.idl).
+// No DDS type appears here; nothing in this API throws. Failures are return values and Stats.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "spg/core/sensing.hpp"
+
+namespace spg::telemetry {
+
+/// What the gripper is doing (IDL GripperStateKind).
+enum class GripperStateKind { kIdle, kSensing, kGrasping, kHolding, kVenting, kFault };
+
+/// One state sample, as the daemon's state source returns it.
+struct StateSample {
+  /// When the state was sampled, in `clock`. 0: the publisher stamps it at publish time
+  /// with CLOCK_REALTIME and sets clock to "realtime".
+  int64_t timestamp_ns = 0;
+  std::string clock = "realtime";  ///< "realtime" (CLOCK_REALTIME) or "monotonic" (same host only)
+  uint64_t sequence = 0;           ///< ignored on input: the publisher assigns 1, 2, 3, ...
+  GripperStateKind state = GripperStateKind::kIdle;
+  std::string operation_id;        ///< empty when no operation runs
+  double commanded_pressure_kpa = 0.0;
+  double measured_pressure_kpa = 0.0;
+  double left_deflection_mm = 0.0;
+  bool left_deflection_valid = false;
+  double right_deflection_mm = 0.0;
+  bool right_deflection_valid = false;
+  double estimated_force_n = std::numeric_limits<double>::quiet_NaN();
+  int32_t fault_code = 0;          ///< 0: no fault
+  std::string fault_text;
+};
+
+/// Lifecycle of an operation (IDL OperationEventKind).
+enum class EventKind { kStarted, kProgress, kCompleted, kFailed, kCancelled };
+
+struct OperationEvent {
+  EventKind kind = EventKind::kStarted;
+  std::string operation_id;
+  std::string operation_kind;  ///< "SenseStiffness", "Grasp", "Release", ...
+  std::string client;          ///< who asked (gRPC peer or client id)
+  uint32_t step = 0;           ///< progress: step k of n; 0 of 0 when not applicable
+  uint32_t step_count = 0;
+  std::string reason;          ///< failed/cancelled: the stable reason and/or text
+  int64_t timestamp_ns = 0;    ///< 0: stamped at publish time (CLOCK_REALTIME)
+};
+
+struct TelemetryConfig {
+  bool enabled = true;                 ///< false: create() returns an inert publisher
+  uint32_t domain_id = 0;              ///< DDS domain (0..232)
+  std::string cyclonedds_config_path;  ///< Cyclone DDS XML file; empty: Cyclone's default
+                                       ///< (CYCLONEDDS_URI if set)
+  double state_rate_hz = 100;          ///< state publishing rate, (0, 10000]
+  std::string gripper_id;              ///< the key of every sample; non-empty, <= 64 chars
+  size_t event_history = 32;           ///< events kept for late joiners (transient local)
+};
+
+/// Counters since create(). Matched counts are the subscribers currently discovered.
+struct Stats {
+  bool enabled = false;
+  bool running = false;               ///< state thread active
+  uint64_t states_published = 0;
+  uint64_t events_published = 0;
+  uint64_t profiles_published = 0;
+  uint64_t publish_errors = 0;        ///< failed DDS writes (all topics)
+  uint64_t state_source_errors = 0;   ///< state source threw; that period was skipped
+  uint64_t missed_periods = 0;        ///< periods skipped because the thread ran late
+  uint32_t state_subscribers = 0;
+  uint32_t event_subscribers = 0;
+  uint32_t profile_subscribers = 0;
+  std::string last_error;             ///< empty if none
+};
+
+class Publisher {
+ public:
+  /// Creates the DDS domain (from the XML config file), participant, topics and writers.
+  /// Returns nullptr and sets *error (if error is not null) on a bad config, a bad file, an
+  /// unavailable domain or invalid settings; never throws. `state_source` is called on the
+  /// publisher's thread at state_rate_hz once start() ran; it must be thread-safe and quick.
+  static std::unique_ptr<Publisher> create(const TelemetryConfig& config,
+                                           std::function<StateSample()> state_source,
+                                           std::string* error);
+  ~Publisher();  ///< stops and deletes every DDS entity it created
+  Publisher(const Publisher&) = delete;
+  Publisher& operator=(const Publisher&) = delete;
+
+  /// Starts the state thread (idempotent). Paced with sleep_until on the steady clock.
+  void start();
+  /// Stops the state thread and joins it (idempotent, prompt).
+  void stop();
+
+  /// Reliable, transient local. Thread-safe. False (and Stats::last_error) on a failed write.
+  /// A disabled publisher does nothing and returns true (the same for publish_profile).
+  bool publish_event(const OperationEvent& event);
+  /// Publishes a profile when a sweep completes: reliable, transient local, latest per gripper.
+  /// False if the write failed or the profile exceeds the IDL bounds (128 steps, 256 points).
+  bool publish_profile(const spg::StiffnessProfile& profile, const std::string& profile_id,
+                       const std::string& classification);
+
+  Stats stats() const;
+
+  struct Impl;  ///< DDS entities and the state thread (telemetry.cpp)
+
+ private:
+  explicit Publisher(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Names used on the wire (IDL enum names without prefix), e.g. "SENSING", "COMPLETED".
+const char* to_string(GripperStateKind kind) noexcept;
+const char* to_string(EventKind kind) noexcept;
+
+}  // namespace spg::telemetry

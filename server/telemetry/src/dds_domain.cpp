@@ -1,0 +1,85 @@
+#include "dds_domain.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace spg::telemetry {
+
+std::string dds_error(const char* what, dds_return_t rc) {
+  return std::string(what) + ": " + dds_strretcode(rc);
+}
+
+namespace {
+
+bool read_file(const std::string& path, std::string* text, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = "cannot read Cyclone DDS config '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  *text = buf.str();
+  if (text->find('<') == std::string::npos) {
+    *error = "Cyclone DDS config '" + path + "' is not XML";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool open_participant(uint32_t domain_id, const std::string& config_path, DdsParticipant* out,
+                      std::string* error) noexcept {
+  try {
+    if (domain_id > kMaxDomainId) {
+      *error = "DDS domain id " + std::to_string(domain_id) + " out of range 0.." +
+               std::to_string(kMaxDomainId);
+      return false;
+    }
+    if (!config_path.empty()) {
+      std::string xml;
+      if (!read_file(config_path, &xml, error)) {
+        return false;
+      }
+      const dds_entity_t dom = dds_create_domain(domain_id, xml.c_str());
+      if (dom > 0) {
+        out->domain = DdsEntity(dom);
+      } else if (dom != DDS_RETCODE_PRECONDITION_NOT_MET) {  // NOT_MET: open already, reuse it
+        *error = dds_error(("DDS domain " + std::to_string(domain_id) + " with config '" +
+                            config_path + "'").c_str(), dom);
+        return false;
+      }
+    }
+    const dds_entity_t pp = dds_create_participant(domain_id, nullptr, nullptr);
+    if (pp < 0) {
+      *error = dds_error(("DDS participant on domain " + std::to_string(domain_id)).c_str(), pp);
+      return false;
+    }
+    out->participant = DdsEntity(pp);
+    return true;
+  } catch (const std::exception& e) {  // allocation failure only
+    *error = e.what();
+    return false;
+  }
+}
+
+DdsQos state_qos(int32_t depth) {
+  DdsQos qos;
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  return qos;
+}
+
+DdsQos durable_qos(int32_t depth) {
+  DdsQos qos;
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  return qos;
+}
+
+}  // namespace spg::telemetry

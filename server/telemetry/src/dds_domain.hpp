@@ -1,0 +1,36 @@
+#pragma once
+// Opening a Cyclone DDS domain from an XML config file and the QoS of the three topics.
+// Shared by the publisher library and the spg-telemetry client.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "dds_entity.hpp"
+
+namespace spg::telemetry {
+
+inline constexpr const char* kStateTopic = "spg_gripper_state";
+inline constexpr const char* kProfileTopic = "spg_stiffness_profile";
+inline constexpr const char* kEventTopic = "spg_operation_event";
+inline constexpr uint32_t kMaxDomainId = 232;  ///< Cyclone's port mapping limit
+
+/// A domain (if a config file was given) and a participant on it.
+struct DdsParticipant {
+  DdsEntity domain;       ///< invalid if the process default config is used or already open
+  DdsEntity participant;  ///< declared after domain: deleted first
+};
+
+/// Reads `config_path` (empty: Cyclone's default, CYCLONEDDS_URI if set), creates the domain
+/// and a participant. False with *error set on any failure; never throws.
+bool open_participant(uint32_t domain_id, const std::string& config_path, DdsParticipant* out,
+                      std::string* error) noexcept;
+
+/// QoS of the state topic: best effort, volatile, keep last `depth` (1 for the writer).
+DdsQos state_qos(int32_t depth);
+/// QoS of profiles and events: reliable, transient local, keep last `depth`.
+DdsQos durable_qos(int32_t depth);
+
+/// "what: <Cyclone's text for rc>".
+std::string dds_error(const char* what, dds_return_t rc);
+
+}  // namespace spg::telemetry

@@ -1,0 +1,278 @@
+// The DDS publisher of spgd: three writers on one participant and the state thread.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "convert.hpp"
+#include "dds_domain.hpp"
+#include "spg/telemetry/telemetry.hpp"
+
+namespace spg::telemetry {
+
+struct Publisher::Impl {
+  TelemetryConfig config;
+  std::function<StateSample()> source;
+  DdsParticipant dds;  // deleted last (declared first)
+  DdsEntity state_topic, event_topic, profile_topic;
+  DdsEntity state_writer, event_writer, profile_writer;
+
+  std::mutex thread_mutex;  // guards stop_requested and thread start/stop
+  std::condition_variable wake;
+  bool stop_requested = false;
+  std::thread thread;
+
+  std::mutex write_mutex;  // orders events and profiles with their sequence numbers
+  std::atomic<uint64_t> state_seq{0}, event_seq{0}, profile_seq{0};
+  std::atomic<uint64_t> publish_errors{0}, source_errors{0}, missed{0};
+  mutable std::mutex error_mutex;
+  std::string last_error;
+
+  void fail(const std::string& what) {
+    publish_errors.fetch_add(1);
+    const std::lock_guard<std::mutex> lock(error_mutex);
+    last_error = what;
+  }
+  void publish_state_once();
+  void run();
+};
+
+namespace {
+
+bool make_writer(dds_entity_t pp, const dds_topic_descriptor_t* desc, const char* name,
+                 const DdsQos& qos, DdsEntity* topic, DdsEntity* writer, std::string* error) {
+  const dds_entity_t t = dds_create_topic(pp, desc, name, qos.get(), nullptr);
+  if (t < 0) {
+    *error = dds_error((std::string("DDS topic ") + name).c_str(), t);
+    return false;
+  }
+  *topic = DdsEntity(t);
+  const dds_entity_t w = dds_create_writer(pp, t, qos.get(), nullptr);
+  if (w < 0) {
+    *error = dds_error((std::string("DDS writer on ") + name).c_str(), w);
+    return false;
+  }
+  *writer = DdsEntity(w);
+  return true;
+}
+
+std::string validate(const TelemetryConfig& c) {
+  if (c.gripper_id.empty() || c.gripper_id.size() > 64) {
+    return "telemetry gripper_id must have 1..64 characters";
+  }
+  if (!(c.state_rate_hz > 0.0 && c.state_rate_hz <= 10000.0)) {
+    return "telemetry state_rate_hz must be in (0, 10000]";
+  }
+  if (c.event_history < 1 || c.event_history > 10000) {
+    return "telemetry event_history must be in 1..10000";
+  }
+  return {};
+}
+
+uint32_t matched(const DdsEntity& writer) {
+  dds_publication_matched_status_t st{};
+  if (!writer.valid() || dds_get_publication_matched_status(writer.get(), &st) < 0) {
+    return 0;
+  }
+  return st.current_count;
+}
+
+}  // namespace
+
+void Publisher::Impl::publish_state_once() {
+  StateSample sample;
+  try {
+    sample = source ? source() : StateSample{};
+  } catch (...) {
+    source_errors.fetch_add(1);
+    return;
+  }
+  spg_dds_GripperState out{};
+  to_dds(sample, config.gripper_id, state_seq.fetch_add(1) + 1, &out);
+  const dds_return_t rc = dds_write(state_writer.get(), &out);
+  if (rc < 0) {
+    fail(dds_error("state write", rc));
+  }
+}
+
+void Publisher::Impl::run() {
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / config.state_rate_hz));
+  auto next = Clock::now();
+  std::unique_lock<std::mutex> lock(thread_mutex);
+  while (!stop_requested) {
+    lock.unlock();
+    publish_state_once();
+    lock.lock();
+    next += period;
+    const auto now = Clock::now();
+    if (now >= next + period) {  // late by more than a period: skip the lost ones, keep phase
+      const auto behind = (now - next) / period;
+      missed.fetch_add(static_cast<uint64_t>(behind));
+      next += behind * period;
+    }
+    wake.wait_until(lock, next, [this] { return stop_requested; });
+  }
+}
+
+Publisher::Publisher(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Publisher::~Publisher() { stop(); }
+
+std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
+                                             std::function<StateSample()> state_source,
+                                             std::string* error) {
+  std::string local_error;
+  std::string& err = error != nullptr ? *error : local_error;
+  try {
+    auto impl = std::make_unique<Impl>();
+    impl->config = config;
+    impl->source = std::move(state_source);
+    if (!config.enabled) {
+      return std::unique_ptr<Publisher>(new Publisher(std::move(impl)));
+    }
+    err = validate(config);
+    if (!err.empty()) {
+      return nullptr;
+    }
+    if (!open_participant(config.domain_id, config.cyclonedds_config_path, &impl->dds, &err)) {
+      return nullptr;
+    }
+    const dds_entity_t pp = impl->dds.participant.get();
+    const auto depth = static_cast<int32_t>(config.event_history);
+    if (!make_writer(pp, &spg_dds_GripperState_desc, kStateTopic, state_qos(1),
+                     &impl->state_topic, &impl->state_writer, &err) ||
+        !make_writer(pp, &spg_dds_OperationEvent_desc, kEventTopic, durable_qos(depth),
+                     &impl->event_topic, &impl->event_writer, &err) ||
+        !make_writer(pp, &spg_dds_StiffnessProfile_desc, kProfileTopic, durable_qos(1),
+                     &impl->profile_topic, &impl->profile_writer, &err)) {
+      return nullptr;
+    }
+    err.clear();
+    return std::unique_ptr<Publisher>(new Publisher(std::move(impl)));
+  } catch (const std::exception& e) {
+    err = std::string("telemetry: ") + e.what();
+    return nullptr;
+  }
+}
+
+void Publisher::start() {
+  if (!impl_->config.enabled) {
+    return;
+  }
+  const std::lock_guard<std::mutex> lock(impl_->thread_mutex);
+  if (impl_->thread.joinable()) {
+    return;
+  }
+  impl_->stop_requested = false;
+  try {
+    impl_->thread = std::thread([this] { impl_->run(); });
+  } catch (const std::system_error& e) {
+    const std::lock_guard<std::mutex> elock(impl_->error_mutex);
+    impl_->last_error = std::string("telemetry thread: ") + e.what();
+  }
+}
+
+void Publisher::stop() {
+  std::thread t;
+  {
+    const std::lock_guard<std::mutex> lock(impl_->thread_mutex);
+    impl_->stop_requested = true;
+    t = std::move(impl_->thread);
+  }
+  impl_->wake.notify_all();
+  if (t.joinable()) {
+    t.join();
+  }
+}
+
+bool Publisher::publish_event(const OperationEvent& event) {
+  if (!impl_->config.enabled) {
+    return true;
+  }
+  spg_dds_OperationEvent out{};
+  const std::lock_guard<std::mutex> lock(impl_->write_mutex);
+  to_dds(event, impl_->config.gripper_id, impl_->event_seq.fetch_add(1) + 1, &out);
+  const dds_return_t rc = dds_write(impl_->event_writer.get(), &out);
+  if (rc < 0) {
+    impl_->fail(dds_error("event write", rc));
+    return false;
+  }
+  return true;
+}
+
+bool Publisher::publish_profile(const spg::StiffnessProfile& profile,
+                                const std::string& profile_id,
+                                const std::string& classification) {
+  if (!impl_->config.enabled) {
+    return true;
+  }
+  try {
+    ProfileBuffers buffers;
+    spg_dds_StiffnessProfile out{};
+    const std::lock_guard<std::mutex> lock(impl_->write_mutex);
+    if (!to_dds(profile, profile_id, classification, impl_->config.gripper_id,
+                impl_->profile_seq.load() + 1, &buffers, &out)) {
+      impl_->fail("profile exceeds the IDL bounds (128 steps, 256 curve points)");
+      return false;
+    }
+    impl_->profile_seq.fetch_add(1);
+    const dds_return_t rc = dds_write(impl_->profile_writer.get(), &out);
+    if (rc < 0) {
+      impl_->fail(dds_error("profile write", rc));
+      return false;
+    }
+    return true;
+  } catch (const std::exception& e) {
+    impl_->fail(std::string("profile: ") + e.what());
+    return false;
+  }
+}
+
+Stats Publisher::stats() const {
+  Stats s;
+  s.enabled = impl_->config.enabled;
+  {
+    const std::lock_guard<std::mutex> lock(impl_->thread_mutex);
+    s.running = impl_->thread.joinable();
+  }
+  s.states_published = impl_->state_seq.load();
+  s.events_published = impl_->event_seq.load();
+  s.profiles_published = impl_->profile_seq.load();
+  s.publish_errors = impl_->publish_errors.load();
+  s.state_source_errors = impl_->source_errors.load();
+  s.missed_periods = impl_->missed.load();
+  s.state_subscribers = matched(impl_->state_writer);
+  s.event_subscribers = matched(impl_->event_writer);
+  s.profile_subscribers = matched(impl_->profile_writer);
+  const std::lock_guard<std::mutex> lock(impl_->error_mutex);
+  s.last_error = impl_->last_error;
+  return s;
+}
+
+const char* to_string(GripperStateKind kind) noexcept {
+  switch (kind) {
+    case GripperStateKind::kIdle: return "IDLE";
+    case GripperStateKind::kSensing: return "SENSING";
+    case GripperStateKind::kGrasping: return "GRASPING";
+    case GripperStateKind::kHolding: return "HOLDING";
+    case GripperStateKind::kVenting: return "VENTING";
+    case GripperStateKind::kFault: return "FAULT";
+  }
+  return "UNKNOWN";
+}
+
+const char* to_string(EventKind kind) noexcept {
+  switch (kind) {
+    case EventKind::kStarted: return "STARTED";
+    case EventKind::kProgress: return "PROGRESS";
+    case EventKind::kCompleted: return "COMPLETED";
+    case EventKind::kFailed: return "FAILED";
+    case EventKind::kCancelled: return "CANCELLED";
+  }
+  return "UNKNOWN";
+}
+
+}  // namespace spg::telemetry
