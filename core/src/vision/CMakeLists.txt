@@ -1,0 +1,14 @@
+# spg_vision: stereo calibration, tip/edge detection, triangulation, deflection, renderer.
+add_library(spg_vision STATIC
+  calibration.cpp
+  calibrate_stereo.cpp
+  markers.cpp
+  triangulation.cpp
+  detection.cpp
+  pipeline.cpp
+  deflection.cpp
+  renderer.cpp
+  raster.cpp)
+target_link_libraries(spg_vision PUBLIC spg_core ${OpenCV_LIBS} PRIVATE spg_warnings)
+target_include_directories(spg_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(spg_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)

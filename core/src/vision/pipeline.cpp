@@ -1,0 +1,217 @@
+#include "spg/vision/pipeline.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+#include "detection.hpp"
+#include "spg/core/error.hpp"
+#include "spg/vision/calibration.hpp"
+#include "triangulation.hpp"
+
+namespace spg::vision {
+namespace {
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+FrameMeasurement rejected(FrameMeasurement m, const std::string& reason, const std::string& detail) {
+  m.valid = false;
+  m.reason = reason;
+  m.detail = detail;
+  return m;
+}
+
+/// Checks one triangulated correspondence; returns an empty reason when it passes.
+std::string check(const detail::Triangulated& t, const PipelineOptions& o, const std::string& what,
+                  std::string* detail_out) {
+  if (!(t.epipolar_px <= o.max_epipolar_error_px)) {
+    *detail_out = what + fmt(": epipolar error %.3f px > %.3f px", t.epipolar_px,
+                             o.max_epipolar_error_px);
+    return kEpipolarError;
+  }
+  if (!t.in_front) {
+    *detail_out = what + ": triangulated point is not in front of both cameras";
+    return kBehindCamera;
+  }
+  if (!(t.reprojection_px <= o.max_reprojection_error_px)) {
+    *detail_out = what + fmt(": reprojection error %.3f px > %.3f px", t.reprojection_px,
+                             o.max_reprojection_error_px);
+    return kReprojectionError;
+  }
+  return {};
+}
+
+bool finite_pixel(const Pixel& p) { return std::isfinite(p.u) && std::isfinite(p.v); }
+bool finite_corr(const Correspondence& c) { return finite_pixel(c.cam1) && finite_pixel(c.cam2); }
+
+Correspondence undistorted(const StereoCalibration& cal, const Correspondence& c) {
+  return {detail::undistort(cal, 1, c.cam1), detail::undistort(cal, 2, c.cam2)};
+}
+
+}  // namespace
+
+StereoPipeline::StereoPipeline(StereoCalibration calibration, PipelineOptions options)
+    : cal_(std::move(calibration)), opt_(options) {
+  validate_calibration(cal_);
+  if (!(opt_.max_epipolar_error_px > 0) || !(opt_.max_reprojection_error_px > 0))
+    throw InvalidArgument("PIPELINE_OPTIONS_INVALID", "thresholds must be positive");
+  if (opt_.detection_downscale < 1 || opt_.detection_downscale > 8)
+    throw InvalidArgument("PIPELINE_OPTIONS_INVALID", "detection_downscale must be 1..8");
+  if (opt_.left_marker.id == opt_.right_marker.id || opt_.left_marker.id < 0 ||
+      opt_.right_marker.id < 0 || opt_.left_marker.id >= 50 || opt_.right_marker.id >= 50)
+    throw InvalidArgument("PIPELINE_OPTIONS_INVALID", "marker ids must differ and be in 0..49");
+  F_ = detail::fundamental(cal_);
+}
+
+FrameMeasurement StereoPipeline::measure(const StereoObservation& obs) const {
+  FrameMeasurement m;
+  m.stereo_centre_mm = 0.5 * detail::camera2_centre(cal_);
+  if (!finite_corr(obs.left_tip) || !finite_corr(obs.right_tip))
+    return rejected(m, kTipNotFound, "a tip pixel is not finite");
+  StereoObservation u = obs;
+  if (!obs.undistorted) {
+    u.left_tip = undistorted(cal_, obs.left_tip);
+    u.right_tip = undistorted(cal_, obs.right_tip);
+    if (obs.has_edges) {
+      u.left_edge = undistorted(cal_, obs.left_edge);
+      u.right_edge = undistorted(cal_, obs.right_edge);
+    }
+    u.undistorted = true;
+  }
+  m.observation = u;
+  m.observation.has_edges = false;
+
+  const detail::Triangulated L = detail::triangulate(cal_, F_, u.left_tip);
+  const detail::Triangulated R = detail::triangulate(cal_, F_, u.right_tip);
+  m.epipolar_error_px[0] = L.epipolar_px;
+  m.epipolar_error_px[1] = R.epipolar_px;
+  m.reprojection_error_px[0] = L.reprojection_px;
+  m.reprojection_error_px[1] = R.reprojection_px;
+  std::string d;
+  std::string why = check(L, opt_, "left tip", &d);
+  if (why.empty()) why = check(R, opt_, "right tip", &d);
+  if (!why.empty()) return rejected(m, why, d);
+  m.left_tip_mm = L.X;
+  m.right_tip_mm = R.X;
+  m.tip_distance_mm = cv::norm(R.X - L.X);
+  m.valid = true;
+
+  if (obs.has_edges) {
+    if (!finite_corr(obs.left_edge) || !finite_corr(obs.right_edge)) {
+      m.object_reason = kEdgeNotFound;
+      m.object_detail = "an edge pixel is not finite";
+      return m;
+    }
+    const detail::Triangulated EL = detail::triangulate(cal_, F_, u.left_edge);
+    const detail::Triangulated ER = detail::triangulate(cal_, F_, u.right_edge);
+    m.edge_epipolar_error_px[0] = EL.epipolar_px;
+    m.edge_epipolar_error_px[1] = ER.epipolar_px;
+    m.edge_reprojection_error_px[0] = EL.reprojection_px;
+    m.edge_reprojection_error_px[1] = ER.reprojection_px;
+    why = check(EL, opt_, "left edge", &d);
+    if (why.empty()) why = check(ER, opt_, "right edge", &d);
+    if (!why.empty()) {
+      m.object_reason = why;
+      m.object_detail = d;
+      return m;
+    }
+    m.has_object = true;
+    m.left_edge_mm = EL.X;
+    m.right_edge_mm = ER.X;
+    m.object_width_mm = cv::norm(ER.X - EL.X);
+    m.observation.has_edges = true;
+  }
+  return m;
+}
+
+FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
+  FrameMeasurement m;
+  m.stereo_centre_mm = 0.5 * detail::camera2_centre(cal_);
+  const cv::Mat* views[2] = {&images.cam1, &images.cam2};
+  cv::Mat grey[2];
+  for (int i = 0; i < 2; ++i) {
+    const cv::Mat& v = *views[i];
+    if (v.empty() || v.depth() != CV_8U || (v.channels() != 1 && v.channels() != 3) ||
+        v.cols != cal_.image_width || v.rows != cal_.image_height)
+      return rejected(m, kBadImage,
+                      "camera " + std::to_string(i + 1) + ": expected an 8-bit grey or BGR " +
+                          std::to_string(cal_.image_width) + "x" +
+                          std::to_string(cal_.image_height) + " image");
+    if (v.channels() == 3)
+      cv::cvtColor(v, grey[i], cv::COLOR_BGR2GRAY);
+    else
+      grey[i] = v;
+  }
+  detail::TipMarkers found[2];
+  for (int i = 0; i < 2; ++i) {
+    found[i] = detail::detect_tip_markers(grey[i], opt_);
+    for (const detail::MarkerFound* f : {&found[i].left, &found[i].right})
+      if (!f->found)
+        return rejected(m, f->reason, "camera " + std::to_string(i + 1) + ": " + f->detail);
+  }
+  // Triangulate the marker centres, then move to the tips by the mounting offsets.
+  StereoObservation centres;
+  centres.undistorted = false;
+  centres.left_tip = {{found[0].left.centre.x, found[0].left.centre.y},
+                      {found[1].left.centre.x, found[1].left.centre.y}};
+  centres.right_tip = {{found[0].right.centre.x, found[0].right.centre.y},
+                       {found[1].right.centre.x, found[1].right.centre.y}};
+  FrameMeasurement c = measure(centres);
+  if (!c.valid) return c;
+  m = c;
+  m.left_tip_mm = c.left_tip_mm - opt_.left_marker.offset_mm;
+  m.right_tip_mm = c.right_tip_mm - opt_.right_marker.offset_mm;
+  m.tip_distance_mm = cv::norm(m.right_tip_mm - m.left_tip_mm);
+  m.observation = StereoObservation{};
+  m.observation.left_tip = {detail::project_ideal(cal_, 1, m.left_tip_mm),
+                            detail::project_ideal(cal_, 2, m.left_tip_mm)};
+  m.observation.right_tip = {detail::project_ideal(cal_, 1, m.right_tip_mm),
+                             detail::project_ideal(cal_, 2, m.right_tip_mm)};
+  if (!opt_.find_edges) return m;
+
+  // Object edges along each view's (distorted) line between the tips.
+  detail::EdgePair edges[2];
+  for (int i = 0; i < 2; ++i) {
+    const cv::Mat bgr = views[i]->channels() == 3 ? *views[i] : cv::Mat();
+    cv::Mat colour = bgr;
+    if (colour.empty()) cv::cvtColor(*views[i], colour, cv::COLOR_GRAY2BGR);
+    const Pixel a = detail::project_distorted(cal_, i + 1, m.left_tip_mm);
+    const Pixel b = detail::project_distorted(cal_, i + 1, m.right_tip_mm);
+    edges[i] = detail::find_edges(colour, a, b, opt_.min_edge_contrast);
+    if (!edges[i].found) {
+      m.object_reason = kEdgeNotFound;
+      m.object_detail = "camera " + std::to_string(i + 1) + ": " + edges[i].detail;
+      return m;
+    }
+  }
+  StereoObservation with_edges;
+  with_edges.undistorted = false;
+  with_edges.left_tip = centres.left_tip;
+  with_edges.right_tip = centres.right_tip;
+  with_edges.has_edges = true;
+  with_edges.left_edge = {edges[0].left, edges[1].left};
+  with_edges.right_edge = {edges[0].right, edges[1].right};
+  const FrameMeasurement e = measure(with_edges);
+  m.edge_epipolar_error_px[0] = e.edge_epipolar_error_px[0];
+  m.edge_epipolar_error_px[1] = e.edge_epipolar_error_px[1];
+  m.edge_reprojection_error_px[0] = e.edge_reprojection_error_px[0];
+  m.edge_reprojection_error_px[1] = e.edge_reprojection_error_px[1];
+  m.object_reason = e.object_reason;
+  m.object_detail = e.object_detail;
+  m.has_object = e.has_object;
+  if (e.has_object) {
+    m.left_edge_mm = e.left_edge_mm;
+    m.right_edge_mm = e.right_edge_mm;
+    m.object_width_mm = e.object_width_mm;
+    m.observation.has_edges = true;
+    m.observation.left_edge = e.observation.left_edge;
+    m.observation.right_edge = e.observation.right_edge;
+  }
+  return m;
+}
+
+}  // namespace spg::vision
