@@ -32,6 +32,9 @@ struct SpaLine {
   double intercept_ci95_n = 0.0;    ///< half width of the 95 % confidence interval of b
   double rmse_n = 0.0;              ///< root mean square residual of the points used
   int points_used = 0;
+  /// Mean deflection of the points used (the fit's centroid). With it force_ci95_n is the exact
+  /// t band of the mean line; 0 (e.g. a line typed in from a paper) treats a and b as independent.
+  double mean_deflection_mm = 0.0;
 };
 
 struct FitOptions {

@@ -1,0 +1,206 @@
+// Per-pressure QR least-squares fit of the SPA lines with outlier rejection (docs/model.md).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "spg/core/error.hpp"
+#include "spg/core/spa_model.hpp"
+#include "spg/core/stats.hpp"
+#include "text_util.hpp"
+
+namespace spg {
+namespace {
+
+std::string num(double v) { return detail::format_number(v); }
+
+struct LineFit {
+  double a = 0.0, b = 0.0, sse = 0.0;
+  Eigen::Matrix2d xtx_inv;  // (X^T X)^-1, X = [d 1]
+  Eigen::VectorXd residual;
+};
+
+LineFit fit_line(const std::vector<CalibrationPoint>& pts) {
+  const Eigen::Index n = static_cast<Eigen::Index>(pts.size());
+  Eigen::MatrixXd x(n, 2);
+  Eigen::VectorXd y(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x(i, 0) = pts[static_cast<std::size_t>(i)].deflection_mm;
+    x(i, 1) = 1.0;
+    y(i) = pts[static_cast<std::size_t>(i)].force_n;
+  }
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(x);
+  LineFit f;
+  const Eigen::Vector2d coef = qr.solve(y);
+  f.a = coef(0);
+  f.b = coef(1);
+  f.residual = y - x * coef;
+  f.sse = f.residual.squaredNorm();
+  // X = QR, so (X^T X)^-1 = R^-1 R^-T.
+  const Eigen::Matrix2d r = qr.matrixQR().topRows(2).triangularView<Eigen::Upper>();
+  const Eigen::Matrix2d r_inv = r.triangularView<Eigen::Upper>().solve(Eigen::Matrix2d::Identity());
+  f.xtx_inv = r_inv * r_inv.transpose();
+  return f;
+}
+
+/// Largest externally studentized residual; index and value (0 if not computable).
+std::pair<std::size_t, double> max_studentized(const std::vector<CalibrationPoint>& pts,
+                                               const LineFit& f) {
+  const double n = static_cast<double>(pts.size());
+  std::pair<std::size_t, double> best{0, 0.0};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector2d xi(pts[i].deflection_mm, 1.0);
+    const double h = xi.dot(f.xtx_inv * xi);
+    if (h >= 1.0 - 1e-12) continue;
+    const double e = f.residual(static_cast<Eigen::Index>(i));
+    const double s2 = (f.sse - e * e / (1.0 - h)) / (n - 3.0);
+    double t = 0.0;
+    if (s2 > 1e-24) {
+      t = std::fabs(e) / std::sqrt(s2 * (1.0 - h));
+    } else if (std::fabs(e) > 1e-12) {
+      t = std::numeric_limits<double>::infinity();  // all others on one line exactly
+    }
+    if (t > best.second) best = {i, t};
+  }
+  return best;
+}
+
+SpaLine fit_pressure(double pressure, std::vector<CalibrationPoint> pts, const FitOptions& opt,
+                     std::vector<RejectedPoint>& rejected) {
+  const auto too_few = [&](const std::string& why) {
+    return InvalidArgument("TOO_FEW_POINTS", "pressure " + num(pressure) + " kPa: " + why +
+                                                 " (need at least " +
+                                                 std::to_string(opt.min_points_per_pressure) +
+                                                 " points in the linear regime)");
+  };
+  if (static_cast<int>(pts.size()) < opt.min_points_per_pressure) {
+    throw too_few(std::to_string(pts.size()) + " point(s) with non-zero force");
+  }
+  const auto distinct = [](const std::vector<CalibrationPoint>& v) {
+    return std::any_of(v.begin(), v.end(), [&](const CalibrationPoint& p) {
+      return p.deflection_mm != v.front().deflection_mm;
+    });
+  };
+  if (!distinct(pts)) throw too_few("all points share one deflection");
+  LineFit f = fit_line(pts);
+  while (static_cast<int>(pts.size()) > opt.min_points_per_pressure && pts.size() >= 4) {
+    const auto [idx, t] = max_studentized(pts, f);
+    if (!(t > opt.outlier_t)) break;
+    auto rest = pts;
+    rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(idx));
+    if (!distinct(rest)) break;
+    const Eigen::Vector2d xi(pts[idx].deflection_mm, 1.0);
+    RejectedPoint r{pts[idx], "OUTLIER",
+                    "externally studentized residual " + num(std::round(t * 100) / 100) +
+                        " > " + num(opt.outlier_t) + " (residual " +
+                        num(std::round(f.residual(static_cast<Eigen::Index>(idx)) * 1e4) / 1e4) +
+                        " N from the line through the other points)"};
+    rejected.push_back(r);
+    pts = std::move(rest);
+    f = fit_line(pts);
+  }
+  const double n = static_cast<double>(pts.size());
+  const double s2 = f.sse / (n - 2.0);
+  const double tq = student_t_quantile(0.975, n - 2.0);
+  SpaLine line;
+  line.pressure_kpa = pressure;
+  line.slope_n_per_mm = f.a;
+  line.intercept_n = f.b;
+  line.slope_ci95_n_per_mm = tq * std::sqrt(std::max(0.0, s2 * f.xtx_inv(0, 0)));
+  line.intercept_ci95_n = tq * std::sqrt(std::max(0.0, s2 * f.xtx_inv(1, 1)));
+  line.rmse_n = std::sqrt(f.sse / n);
+  line.points_used = static_cast<int>(pts.size());
+  double sum = 0.0;
+  for (const auto& p : pts) sum += p.deflection_mm;
+  line.mean_deflection_mm = sum / n;
+  return line;
+}
+
+}  // namespace
+
+FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOptions& options) {
+  if (!(options.outlier_t > 0.0) || options.min_points_per_pressure < 3) {
+    throw InvalidArgument("INVALID_OPTIONS",
+                          "fit options need outlier_t > 0 and min_points_per_pressure >= 3");
+  }
+  if (points.empty()) throw InvalidArgument("EMPTY_TABLE", "the calibration table is empty");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    const std::string where = "calibration point " + std::to_string(i + 1) + " (" +
+                              num(p.deflection_mm) + " mm, " + num(p.pressure_kpa) + " kPa, " +
+                              num(p.force_n) + " N)";
+    if (!std::isfinite(p.deflection_mm) || !std::isfinite(p.pressure_kpa) ||
+        !std::isfinite(p.force_n)) {
+      throw InvalidArgument("NON_FINITE", where + " has a non-finite value");
+    }
+    if (p.pressure_kpa < 0.0) throw InvalidArgument("NEGATIVE_PRESSURE", where + ": pressure < 0");
+    if (p.force_n < 0.0) throw InvalidArgument("NEGATIVE_FORCE", where + ": force < 0");
+    if (p.deflection_mm < 0.0 || p.deflection_mm > SpaModel::kMaxDeflectionMm) {
+      throw InvalidArgument("DEFLECTION_OUT_OF_RANGE", where + ": deflection outside 0..10 mm");
+    }
+  }
+  // Canonical order, so that the result does not depend on the input order.
+  std::vector<CalibrationPoint> sorted = points;
+  std::sort(sorted.begin(), sorted.end(), [](const CalibrationPoint& a, const CalibrationPoint& b) {
+    if (a.pressure_kpa != b.pressure_kpa) return a.pressure_kpa < b.pressure_kpa;
+    if (a.deflection_mm != b.deflection_mm) return a.deflection_mm < b.deflection_mm;
+    return a.force_n < b.force_n;
+  });
+  FitResult result;
+  std::map<double, std::vector<CalibrationPoint>> by_pressure;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const auto& p = sorted[i];
+    if (i > 0 && p.pressure_kpa == sorted[i - 1].pressure_kpa &&
+        p.deflection_mm == sorted[i - 1].deflection_mm && p.force_n == sorted[i - 1].force_n) {
+      result.rejected.push_back({p, "DUPLICATE", "identical to the previous row; used once"});
+      continue;
+    }
+    auto& group = by_pressure[p.pressure_kpa];
+    if (p.force_n == 0.0) {
+      result.rejected.push_back(
+          {p, "NO_CONTACT", "force 0: the actuator does not reach the load cell (outside the "
+                            "linear regime)"});
+      continue;
+    }
+    group.push_back(p);
+  }
+  std::vector<SpaLine> lines;
+  for (auto& [pressure, group] : by_pressure) {
+    lines.push_back(fit_pressure(pressure, std::move(group), options, result.rejected));
+  }
+  result.model = SpaModel(std::move(lines));
+  return result;
+}
+
+std::vector<CalibrationPoint> parse_calibration_csv(const std::string& text) {
+  const auto lines = detail::content_lines(text);
+  if (lines.empty()) throw InvalidArgument("EMPTY_TABLE", "the calibration text has no header");
+  const auto header = detail::split_fields(lines[0].text);
+  int col_d = -1, col_p = -1, col_f = -1;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == "delta_s_mm") col_d = static_cast<int>(i);
+    if (header[i] == "pressure_kpa") col_p = static_cast<int>(i);
+    if (header[i] == "force_n") col_f = static_cast<int>(i);
+  }
+  if (col_d < 0 || col_p < 0 || col_f < 0) {
+    throw InvalidArgument("BAD_HEADER", "line " + std::to_string(lines[0].number) +
+                                            ": header must name delta_s_mm, pressure_kpa, force_n");
+  }
+  std::vector<CalibrationPoint> out;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = detail::split_fields(lines[i].text);
+    if (f.size() != header.size()) {
+      throw InvalidArgument("PARSE_ERROR", "line " + std::to_string(lines[i].number) +
+                                               ": expected " + std::to_string(header.size()) +
+                                               " fields, got " + std::to_string(f.size()));
+    }
+    const int n = lines[i].number;
+    out.push_back({detail::parse_number(f[static_cast<std::size_t>(col_d)], n, "delta_s_mm"),
+                   detail::parse_number(f[static_cast<std::size_t>(col_p)], n, "pressure_kpa"),
+                   detail::parse_number(f[static_cast<std::size_t>(col_f)], n, "force_n")});
+  }
+  if (out.empty()) throw InvalidArgument("EMPTY_TABLE", "the calibration table has no rows");
+  return out;
+}
+
+}  // namespace spg

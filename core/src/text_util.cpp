@@ -1,0 +1,74 @@
+#include "text_util.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+#include "spg/core/error.hpp"
+
+namespace spg::detail {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+std::vector<TextLine> content_lines(const std::string& text) {
+  std::vector<TextLine> out;
+  int number = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const auto end = text.find('\n', pos);
+    const std::string raw =
+        text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    ++number;
+    const std::string line = trim(raw);
+    if (!line.empty() && line[0] != '#') out.push_back({number, line});
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  return out;
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (true) {
+    const auto comma = line.find(',', pos);
+    out.push_back(trim(line.substr(pos, comma == std::string::npos ? std::string::npos
+                                                                    : comma - pos)));
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out;
+}
+
+double parse_number(const std::string& field, int line_number, const std::string& what) {
+  double value = 0.0;
+  const char* begin = field.data();
+  const char* end = field.data() + field.size();
+  if (!field.empty() && field[0] == '+') ++begin;
+  const auto res = std::from_chars(begin, end, value);
+  if (field.empty() || res.ec != std::errc() || res.ptr != end) {
+    throw InvalidArgument("PARSE_ERROR", "line " + std::to_string(line_number) + ": " + what +
+                                             " is not a number: '" + field + "'");
+  }
+  if (!std::isfinite(value)) {
+    throw InvalidArgument("NON_FINITE", "line " + std::to_string(line_number) + ": " + what +
+                                            " is not finite: '" + field + "'");
+  }
+  return value;
+}
+
+std::string format_number(double value) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace spg::detail

@@ -1,0 +1,23 @@
+#pragma once
+// Private helpers for the small text formats of core (CSV tables, the model format).
+#include <string>
+#include <vector>
+
+namespace spg::detail {
+
+struct TextLine {
+  int number = 0;  ///< 1-based line number in the input
+  std::string text;  ///< trimmed, never empty, never a '#' comment
+};
+
+/// Non-empty, non-comment lines, trimmed (CR tolerated).
+std::vector<TextLine> content_lines(const std::string& text);
+/// Splits on ',' and trims each field.
+std::vector<std::string> split_fields(const std::string& line);
+/// Parses a finite double (locale independent). Throws InvalidArgument ("PARSE_ERROR" or
+/// "NON_FINITE") naming `what` and the line number.
+double parse_number(const std::string& field, int line_number, const std::string& what);
+/// Shortest text that parses back to exactly the same double.
+std::string format_number(double value);
+
+}  // namespace spg::detail

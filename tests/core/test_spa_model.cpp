@@ -1,0 +1,152 @@
+// SpaModel evaluation, interpolation over pressure, inverses, bounds and the text format.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "spg/core/error.hpp"
+#include "spg/core/spa_model.hpp"
+#include "test_data.hpp"
+
+namespace spg {
+namespace {
+
+SpaModel two_lines() {
+  SpaLine a;
+  a.pressure_kpa = 10;
+  a.slope_n_per_mm = -0.04;
+  a.intercept_n = 0.25;
+  a.slope_ci95_n_per_mm = 0.002;
+  a.intercept_ci95_n = 0.01;
+  a.points_used = 30;
+  a.mean_deflection_mm = 3.0;
+  SpaLine b = a;
+  b.pressure_kpa = 20;
+  b.slope_n_per_mm = -0.02;
+  b.intercept_n = 0.45;
+  return SpaModel({b, a}, "two");
+}
+
+}  // namespace
+
+TEST(SpaModel, EvaluatesAndInterpolatesLinearlyInPressure) {
+  const SpaModel m = two_lines();
+  EXPECT_EQ(m.min_pressure_kpa(), 10.0);  // sorted on construction
+  EXPECT_NEAR(m.force_n(2.0, 10.0), 0.25 - 0.08, 1e-12);
+  // Halfway: a = -0.03, b = 0.35 -> F(4) = 0.23.
+  EXPECT_NEAR(m.force_n(4.0, 15.0), 0.23, 1e-12);
+  EXPECT_NEAR(m.line_at(12.5).slope_n_per_mm, -0.035, 1e-12);
+  // Free deflection at 10 kPa: 0.25 / 0.04 = 6.25 mm.
+  EXPECT_NEAR(m.free_deflection_mm(10.0), 6.25, 1e-12);
+  EXPECT_EQ(m.free_deflection_mm(20.0), 10.0);  // 22.5 mm clamped
+}
+
+TEST(SpaModel, InversesRoundTrip) {
+  const SpaModel m = two_lines();
+  EXPECT_NEAR(m.deflection_mm(0.17, 10.0), 2.0, 1e-12);
+  // pressure for (4 mm, 0.23 N) = 15 kPa (hand computation above).
+  EXPECT_NEAR(m.pressure_kpa(4.0, 0.23), 15.0, 1e-9);
+  for (double p : {10.0, 11.0, 17.3, 20.0}) {
+    for (double d : {0.0, 1.5, 5.0}) {
+      const double f = m.force_n(d, p);
+      EXPECT_NEAR(m.pressure_kpa(d, f), p, 1e-9);
+      EXPECT_NEAR(m.deflection_mm(f, p), d, 1e-9);
+    }
+  }
+}
+
+TEST(SpaModel, OutOfRangeQueriesCarryTheRange) {
+  const SpaModel m = two_lines();
+  try {
+    m.force_n(1.0, 25.0);
+    FAIL();
+  } catch (const OutOfRange& e) {
+    EXPECT_EQ(e.reason(), "PRESSURE_OUT_OF_RANGE");
+    EXPECT_EQ(e.lo(), 10.0);
+    EXPECT_EQ(e.hi(), 20.0);
+  }
+  EXPECT_THROW(m.force_n(10.5, 15.0), OutOfRange);
+  EXPECT_THROW(m.force_n(-0.1, 15.0), OutOfRange);
+  EXPECT_THROW(m.force_n(NAN, 15.0), InvalidArgument);
+  EXPECT_THROW(m.force_n(1.0, NAN), InvalidArgument);
+  try {
+    m.deflection_mm(0.3, 10.0);  // > b: needs negative deflection
+    FAIL();
+  } catch (const OutOfRange& e) {
+    EXPECT_EQ(e.reason(), "FORCE_OUT_OF_RANGE");
+    EXPECT_NEAR(e.hi(), 0.25, 1e-12);
+    EXPECT_NEAR(e.lo(), -0.15, 1e-12);
+  }
+  try {
+    m.pressure_kpa(0.0, 1.0);
+    FAIL();
+  } catch (const OutOfRange& e) {
+    EXPECT_EQ(e.reason(), "FORCE_OUT_OF_RANGE");
+    EXPECT_NEAR(e.lo(), 0.25, 1e-12);
+    EXPECT_NEAR(e.hi(), 0.45, 1e-12);
+  }
+  EXPECT_THROW(SpaModel().force_n(1, 1), FailedPrecondition);
+}
+
+TEST(SpaModel, BandIsTheTBandOfTheMeanLine) {
+  const SpaModel m = two_lines();
+  // At the centroid the band is c / sqrt(n) = sqrt(ci_b^2 - ci_a^2 xbar^2).
+  EXPECT_NEAR(m.force_ci95_n(3.0, 10.0), std::sqrt(0.01 * 0.01 - 0.002 * 0.002 * 9.0), 1e-12);
+  EXPECT_NEAR(m.force_ci95_n(0.0, 10.0), 0.01, 1e-12);
+  EXPECT_GT(m.force_ci95_n(8.0, 10.0), m.force_ci95_n(3.0, 10.0));
+}
+
+TEST(SpaModel, ConstructorRejectsBadLines) {
+  SpaLine l;
+  l.pressure_kpa = 10;
+  EXPECT_THROW(SpaModel(std::vector<SpaLine>{}), InvalidArgument);
+  EXPECT_THROW(SpaModel({l, l}), InvalidArgument);
+  SpaLine n = l;
+  n.intercept_n = NAN;
+  EXPECT_THROW(SpaModel({n}), InvalidArgument);
+  SpaLine neg = l;
+  neg.pressure_kpa = -5;
+  EXPECT_THROW(SpaModel({neg}), InvalidArgument);
+}
+
+TEST(SpaModel, TextFormatRoundTripsExactly) {
+  const SpaModel m = fit_spa_model(parse_calibration_csv(
+      test::read_data("spa_calibration_srt_m3064.csv"))).model;
+  SpaModel named(m.lines(), "SRT M3064 test");
+  const std::string text = named.to_text();
+  std::printf("%s", text.c_str());
+  EXPECT_EQ(text.rfind("# spg-spa-model v1\nname: SRT M3064 test\n", 0), 0u);
+  const SpaModel back = SpaModel::from_text(text);
+  EXPECT_EQ(back.name(), "SRT M3064 test");
+  ASSERT_EQ(back.lines().size(), m.lines().size());
+  for (std::size_t i = 0; i < m.lines().size(); ++i) {
+    EXPECT_EQ(back.lines()[i].slope_n_per_mm, m.lines()[i].slope_n_per_mm);
+    EXPECT_EQ(back.lines()[i].intercept_n, m.lines()[i].intercept_n);
+    EXPECT_EQ(back.lines()[i].intercept_ci95_n, m.lines()[i].intercept_ci95_n);
+    EXPECT_EQ(back.lines()[i].points_used, m.lines()[i].points_used);
+  }
+  EXPECT_EQ(back.to_text(), text);
+}
+
+TEST(SpaModel, FromTextNamesTheLine) {
+  const std::string head =
+      "# spg-spa-model v1\nname: x\npressure_kpa,slope_n_per_mm,intercept_n,slope_ci95_n_per_mm,"
+      "intercept_ci95_n,rmse_n,points_used,mean_deflection_mm\n";
+  EXPECT_NO_THROW(SpaModel::from_text(head + "10,-0.04,0.25,0,0,0,0,0\n"));
+  auto msg = [](const std::string& t) {
+    try {
+      SpaModel::from_text(t);
+    } catch (const InvalidArgument& e) {
+      return e.reason() + ": " + e.what();
+    }
+    return std::string("<no throw>");
+  };
+  EXPECT_NE(msg("spg\n").find("line 1"), std::string::npos);
+  EXPECT_NE(msg(head + "10,-0.04,0.25,0,0,0,0\n").find("line 4"), std::string::npos);
+  EXPECT_NE(msg(head + "10,-0.04,0.25,0,0,0,0,0\n10,1,1,0,0,0,0,0\n").find("line 5"),
+            std::string::npos);
+  EXPECT_NE(msg(head + "10,-0.04,abc,0,0,0,0,0\n").find("line 4"), std::string::npos);
+  EXPECT_NE(msg(head + "-10,-0.04,0.2,0,0,0,0,0\n").find("NEGATIVE_PRESSURE"), std::string::npos);
+  EXPECT_NE(msg(head).find("EMPTY_MODEL"), std::string::npos);
+}
+
+}  // namespace spg
