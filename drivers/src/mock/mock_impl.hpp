@@ -1,0 +1,123 @@
+#pragma once
+// Private state of MockDriver, shared by its translation units.
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <random>
+
+#include "mock/physics.hpp"
+#include "spg/drivers/mock.hpp"
+#include "spg/vision/calibration.hpp"
+#include "spg/vision/renderer.hpp"
+
+namespace spg::drivers {
+
+using MockClock = std::chrono::steady_clock;
+
+inline double quantize(double v, double step) {
+  return step > 0.0 ? std::round(v / step) * step : v;
+}
+
+struct MockDriver::Impl {
+  MockConfig cfg;
+  SpaModel model = default_srt_m3064_model();
+  mock::SpaSide left_spa, right_spa;
+  mock::ObjectLaw object;
+  mock::SideGeometry geometry;
+  vision::StereoCalibration calib = vision::study_calibration();
+  vision::Scene base_scene = vision::study_scene(0.0);
+  cv::Vec3d centre_mm, axis;  ///< midpoint of the rest tips, unit left -> right
+  MockClock::time_point t0 = MockClock::now();
+
+  mutable std::mutex m;
+  std::mt19937_64 rng;
+  double sim_s = 0.0;        ///< time the regulator state refers to
+  double commanded = 0.0;
+  double pressure = 0.0;     ///< true
+  bool reached = false;      ///< pressure came within 0.2 kPa of the command
+  double reached_s = 0.0;
+  bool camera_lost = false;
+  bool stuck = false;
+  double stuck_value = 0.0;
+  double last_read = 0.0;
+  double leak = 0.0;
+  double leak_since_s = 0.0;
+  double slow = 1.0;
+  double rig_stall = kNaN;
+  double rig_pos = kNaN;
+  uint64_t frame_seed = 0;
+
+  double sim_now() const {
+    return std::chrono::duration<double>(MockClock::now() - t0).count() * cfg.time_scale;
+  }
+  double rest_distance() const {
+    return object.present() ? cfg.object_width_mm + 2.0 * cfg.gap_mm : cfg.rest_tip_distance_mm;
+  }
+  double leak_target(double t) const {
+    if (leak <= 0.0 || !reached) return commanded;
+    const double since = std::max(reached_s, leak_since_s);
+    return std::max(0.0, commanded - leak * std::max(0.0, t - since));
+  }
+  /// Integrates the regulator up to now (first order toward the command, sagging with a leak).
+  void advance() {
+    const double now = sim_now();
+    const double tau = cfg.pressure_tau_s * slow;
+    // Sub-steps keep the leak's moving target accurate; without a leak one step is exact.
+    const int steps = leak > 0.0 ? std::max(1, static_cast<int>((now - sim_s) / 0.005)) : 1;
+    const double dt = (now - sim_s) / steps;
+    for (int i = 0; i < steps && dt > 0.0; ++i) {
+      const double t = sim_s + dt * (i + 1);
+      const double target = leak_target(t);
+      pressure = target + (pressure - target) * std::exp(-dt / tau);
+      if (!reached && std::abs(pressure - commanded) <= 0.2) {
+        reached = true;
+        reached_s = t;
+      }
+    }
+    sim_s = std::max(sim_s, now);
+  }
+  double read_sensor() {
+    if (stuck) return stuck_value;
+    std::normal_distribution<double> noise(0.0, cfg.pressure_noise_kpa);
+    last_read = quantize(pressure + (cfg.pressure_noise_kpa > 0 ? noise(rng) : 0.0),
+                         cfg.pressure_resolution_kpa);
+    return last_read;
+  }
+  bool rig_left() const { return cfg.rig_side == "left"; }
+  MockSideTruth side(bool left, double p, bool with_rig) const {
+    const double blocked = with_rig && cfg.rig && left == rig_left() ? rig_pos : kNaN;
+    MockSideTruth t = mock::solve_equilibrium(left ? left_spa : right_spa, object, geometry, p,
+                                              blocked);
+    const double half = rest_distance() / 2.0;
+    const double sign = left ? -1.0 : 1.0;
+    t.tip_mm = centre_mm + axis * (sign * (half - t.deflection_mm));
+    const double half_w = object.present() ? cfg.object_width_mm / 2.0 : 0.0;
+    t.edge_mm = centre_mm + axis * (sign * (half_w - t.deformation_mm));
+    return t;
+  }
+  MockTruth truth_now() const {
+    MockTruth t;
+    t.sim_time_s = sim_s;
+    t.commanded_kpa = commanded;
+    t.true_pressure_kpa = pressure;
+    t.object_width_mm = object.present() ? cfg.object_width_mm : kNaN;
+    t.rest_tip_distance_mm = rest_distance();
+    t.left = side(true, pressure, true);
+    t.right = side(false, pressure, true);
+    t.tip_distance_mm = cv::norm(t.right.tip_mm - t.left.tip_mm);
+    t.rig_position_mm = rig_pos;
+    return t;
+  }
+  vision::Scene scene(const MockTruth& t) const {
+    vision::Scene s = base_scene;
+    s.left.position_mm = t.left.tip_mm;
+    s.right.position_mm = t.right.tip_mm;
+    s.object.present = object.present();
+    s.object.width_mm = cfg.object_width_mm;
+    s.object.centre_x_mm = centre_mm[0];
+    s.object.depth_mm = centre_mm[2];
+    return s;
+  }
+};
+
+}  // namespace spg::drivers

@@ -1,0 +1,56 @@
+#pragma once
+// The mock's physics, free of clocks and devices: object force laws, the SPA line extended over
+// pressure and deflection, and each side's static equilibrium.
+#include <vector>
+
+#include "spg/core/spa_model.hpp"
+#include "spg/drivers/mock.hpp"
+
+namespace spg::drivers::mock {
+
+/// Force-deformation law of the object (per side: each tip deforms it by delta_O and feels F_O).
+class ObjectLaw {
+ public:
+  ObjectLaw() = default;  ///< no object
+  static ObjectLaw tube(MockObject which);
+  static ObjectLaw spring(double stiffness_n_per_mm);
+  bool present() const noexcept { return kind_ != MockObject::kNone; }
+  /// F_O(delta_O) >= 0, non-decreasing, 0 at 0. Beyond the table: linear with the last 1 mm slope.
+  double force_n(double deformation_mm) const;
+
+ private:
+  MockObject kind_ = MockObject::kNone;
+  double stiffness_ = 0.0;
+  std::vector<double> d_, f_;  ///< tube table with (0, 0) prepended, running maximum applied
+};
+
+/// The study's compression tests (drivers/src/mock/tubes.cpp): deformation 0.1..6 mm (0.1 steps)
+/// and force of the given tube, as published (no running maximum).
+const std::vector<double>& tube_table_deformation_mm();
+const std::vector<double>& tube_table_force_n(MockObject which);
+
+/// One SPA: F = scale * (a(P) d + b(P)) + offset * clamp(P / P_max_model, 0, 1).
+struct SpaSide {
+  const SpaModel* model = nullptr;
+  double scale = 1.0;
+  double offset_n = 0.0;
+  /// The line at P: inside the calibrated range the model's; below its lowest pressure the lowest
+  /// line with b scaled by P / P_min (0 kPa: F = a d, rest at d = 0); above the highest the last
+  /// two lines extrapolated.
+  void line(double pressure_kpa, double& a, double& b) const;
+  double force_n(double deflection_mm, double pressure_kpa) const;
+};
+
+struct SideGeometry {
+  double gap_mm = 0.0;
+  double midline_mm = 0.0;     ///< largest deflection: half the rest tip distance
+  double max_opening_mm = 10.0;  ///< largest negative deflection (vacuum)
+};
+
+/// Static equilibrium of one tip (fills deflection, force, deformation, touching, at_midline).
+/// blocked_at_mm: a rig stage blocks the tip there (NaN: no stage; the object is then ignored).
+MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object,
+                                const SideGeometry& geometry, double pressure_kpa,
+                                double blocked_at_mm);
+
+}  // namespace spg::drivers::mock
