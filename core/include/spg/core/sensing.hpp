@@ -65,8 +65,11 @@ struct CurvePoint {
   double pressure_kpa = kNaN;  ///< NaN for the contact point when its pressure is unknown
   double deformation_mm = 0.0;
   double force_n = 0.0;
-  double stiffness_n_per_mm = kNaN;
-  double stiffness_sigma_n_per_mm = kNaN;
+  double stiffness_n_per_mm = kNaN;        ///< smoothed k_O (docs/sensing.md)
+  double stiffness_sigma_n_per_mm = kNaN;  ///< 1-sigma of the smoothed k_O
+  /// Local k_O: backward finite difference to the previous curve point (the contact point takes
+  /// the first segment's slope). This is the study's k_O = dF_O / d delta_O.
+  double local_stiffness_n_per_mm = kNaN;
 };
 
 struct StiffnessProfile {
