@@ -6,3 +6,10 @@ add_library(spg_dds_types STATIC)
 target_link_libraries(spg_dds_types PRIVATE spg_dds_idl PUBLIC CycloneDDS::ddsc)
 target_include_directories(spg_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 set_target_properties(spg_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE C)
+
+# spg_dds_support: RAII handles, domain opening from an XML file, topic names and QoS, shared by
+# the publisher (server/telemetry) and the subscriber (clients/telemetry). Our code: warnings on.
+add_library(spg_dds_support STATIC src/domain.cpp)
+target_include_directories(spg_dds_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spg_dds_support PUBLIC spg_dds_types PRIVATE spg_warnings)
+set_target_properties(spg_dds_support PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -6,10 +6,21 @@
 #include <thread>
 
 #include "convert.hpp"
-#include "dds_domain.hpp"
+#include "spg/dds/domain.hpp"
 #include "spg/telemetry/telemetry.hpp"
 
 namespace spg::telemetry {
+
+using dds::DdsEntity;
+using dds::DdsParticipant;
+using dds::DdsQos;
+using dds::dds_error;
+using dds::durable_qos;
+using dds::kEventTopic;
+using dds::kProfileTopic;
+using dds::kStateTopic;
+using dds::open_participant;
+using dds::state_qos;
 
 struct Publisher::Impl {
   TelemetryConfig config;

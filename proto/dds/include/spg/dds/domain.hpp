@@ -1,13 +1,13 @@
 #pragma once
 // Opening a Cyclone DDS domain from an XML config file and the QoS of the three topics.
-// Shared by the publisher library and the spg-telemetry client.
+// Shared by the publisher library (server/telemetry) and the spg-telemetry client.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "dds_entity.hpp"
+#include "spg/dds/entity.hpp"
 
-namespace spg::telemetry {
+namespace spg::dds {
 
 inline constexpr const char* kStateTopic = "spg_gripper_state";
 inline constexpr const char* kProfileTopic = "spg_stiffness_profile";
@@ -33,4 +33,4 @@ DdsQos durable_qos(int32_t depth);
 /// "what: <Cyclone's text for rc>".
 std::string dds_error(const char* what, dds_return_t rc);
 
-}  // namespace spg::telemetry
+}  // namespace spg::dds

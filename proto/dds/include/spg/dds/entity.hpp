@@ -4,7 +4,7 @@
 
 #include <utility>
 
-namespace spg::telemetry {
+namespace spg::dds {
 
 class DdsEntity {
  public:
@@ -53,4 +53,4 @@ class DdsQos {
   dds_qos_t* qos_;
 };
 
-}  // namespace spg::telemetry
+}  // namespace spg::dds

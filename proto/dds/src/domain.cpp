@@ -1,11 +1,11 @@
-#include "dds_domain.hpp"
+#include "spg/dds/domain.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
-namespace spg::telemetry {
+namespace spg::dds {
 
 std::string dds_error(const char* what, dds_return_t rc) {
   return std::string(what) + ": " + dds_strretcode(rc);
@@ -22,8 +22,20 @@ bool read_file(const std::string& path, std::string* text, std::string* error) {
   std::ostringstream buf;
   buf << in.rdbuf();
   *text = buf.str();
-  if (text->find('<') == std::string::npos) {
-    *error = "Cyclone DDS config '" + path + "' is not XML";
+  // Cyclone 0.10 accepts a truncated file and then runs on its defaults (any interface):
+  // require the root element to be closed.
+  size_t at = 0;
+  while ((at = text->find('<', at)) != std::string::npos) {
+    const bool comment = text->compare(at, 4, "<!--") == 0;
+    if (!comment && text->compare(at, 2, "<?") != 0) {
+      break;
+    }
+    at = text->find(comment ? "-->" : "?>", at);
+  }
+  const size_t name_end = at == std::string::npos ? at : text->find_first_of(" \t\r\n/>", at);
+  if (name_end == std::string::npos ||
+      text->find("</" + text->substr(at + 1, name_end - at - 1), name_end) == std::string::npos) {
+    *error = "Cyclone DDS config '" + path + "' is not complete XML (no closed root element)";
     return false;
   }
   return true;
@@ -79,7 +91,11 @@ DdsQos durable_qos(int32_t depth) {
   dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  // Cyclone keeps for late joiners what the durability service history says (default: last 1),
+  // even for transient local without a durability service: it must match the history depth.
+  dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED,
+                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   return qos;
 }
 
-}  // namespace spg::telemetry
+}  // namespace spg::dds

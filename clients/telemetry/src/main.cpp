@@ -1,0 +1,39 @@
+// spg-telemetry: watch spgd's DDS telemetry (state, stiffness profiles, operation events).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+
+#include "subscriber.hpp"
+
+int main(int argc, char** argv) {
+  spg::telemetry_cli::Options o;
+  CLI::App app{"Subscribe to spgd's DDS telemetry and print it (human lines or JSON lines)"};
+  std::vector<std::string> topics;
+  app.add_option("--topic,-t", topics,
+                 "Topics: state, event, profile (repeat or comma-separate; default: state)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"state", "event", "profile"}));
+  app.add_option("--gripper-id,-g", o.gripper_id, "Only samples of this gripper id (the key)");
+  app.add_flag("--json", o.json, "JSON lines, field names as in telemetry.idl");
+  app.add_flag("--stats", o.stats,
+               "At the end, per topic: received count, rate, sequence gaps, latency");
+  app.add_flag("--quiet,-q", o.quiet, "Do not print samples (use with --stats)");
+  app.add_option("--count,-n", o.count, "Stop after N samples in total (exit 1 if fewer came)");
+  app.add_option("--duration,-d", o.duration_s, "Stop after S seconds (default: run until ^C)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--idle-timeout", o.idle_s, "Stop S seconds after the last sample")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--config,-c", o.config_path,
+                 "Cyclone DDS XML config file (default: CYCLONEDDS_URI or Cyclone's default)");
+  app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  CLI11_PARSE(app, argc, argv);
+  if (!topics.empty()) {
+    o.topics.clear();
+    for (const auto& t : topics) {
+      if (std::find(o.topics.begin(), o.topics.end(), t) == o.topics.end()) {
+        o.topics.push_back(t);
+      }
+    }
+  }
+  return spg::telemetry_cli::run_subscriber(o);
+}

@@ -1,0 +1,130 @@
+// spg-telemetry-bench TESTPUB CLIENT LOOPBACK_XML WORK_DIR
+// Benchmark (figures, no timed assertion), one invocation, one loopback config (own tag):
+//  1. Cyclone's own ddsperf ping-pong at 1 kHz (ddsperf from PATH): round-trip latency.
+//  2. spg state stream at 1 kHz: publish-to-receive latency (one way, sample timestamp to take)
+//     measured by spg-telemetry --stats, and the publisher's CPU use (getrusage).
+// Prints both and their ratio. Fails only if a process fails or no figure could be read.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "proc.hpp"
+
+using namespace spg::ddstest;
+
+namespace {
+
+struct PingFigures {
+  double mean_us = NAN, p50_us = NAN, p99_us = NAN;
+  double count = 0;
+};
+
+/// ddsperf ping prints per second: "... size 12 mean 31.1us min 11.1us 50% 16.7us 90% ..
+/// 99% 81.6us max 5693.9us cnt 15933". Mean weighted by cnt; p50/p99: median of the seconds.
+PingFigures parse_ddsperf(const std::string& path) {
+  PingFigures f;
+  std::vector<double> p50, p99;
+  double weighted = 0;
+  for (const auto& l : read_lines(path)) {
+    const size_t m = l.find(" mean "), h = l.find(" 50% "), q = l.find(" 99% "),
+                 c = l.find(" cnt ");
+    if (m == std::string::npos || h == std::string::npos || q == std::string::npos ||
+        c == std::string::npos) {
+      continue;
+    }
+    const double cnt = std::atof(l.c_str() + c + 5);
+    if (cnt <= 0) continue;
+    weighted += std::atof(l.c_str() + m + 6) * cnt;
+    f.count += cnt;
+    p50.push_back(std::atof(l.c_str() + h + 5));
+    p99.push_back(std::atof(l.c_str() + q + 5));
+  }
+  if (f.count > 0) {
+    f.mean_us = weighted / f.count;
+    std::sort(p50.begin(), p50.end());
+    std::sort(p99.begin(), p99.end());
+    f.p50_us = p50[p50.size() / 2];
+    f.p99_us = p99[p99.size() / 2];
+  }
+  return f;
+}
+
+double cpu_s(const rusage& ru) {
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: %s TESTPUB CLIENT LOOPBACK_XML WORK_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::string testpub = argv[1], client = argv[2];
+  const std::string dir = make_dir(argv[4], "bench");
+  const std::string cfg = make_config(argv[3], unique_tag("spg-bench"), dir);
+  if (dir.empty() || cfg.empty()) {
+    std::fprintf(stderr, "cannot prepare %s\n", argv[4]);
+    return 2;
+  }
+  std::printf("bench: config %s (CYCLONEDDS_URI of every child)\n", cfg.c_str());
+  Checker c("bench");
+
+  // 1. ddsperf ping-pong, 1 kHz, 5 s, both waiting (bounded) for each other first.
+  const pid_t pong = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-W", "20", "-D", "9",
+                            "pong"}, cfg, dir + "/pong.out", dir + "/pong.err");
+  const pid_t ping = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-W", "20", "-D", "5",
+                            "ping", "1kHz"}, cfg, dir + "/ping.out", dir + "/ping.err");
+  const ChildExit pi = wait_child(ping, 60), po = wait_child(pong, 60);
+  c.check(pi.exited && pi.code == 0, "ddsperf ping ran: " + describe(pi));
+  c.check(po.exited && po.code == 0, "ddsperf pong ran: " + describe(po));
+  const PingFigures dp = parse_ddsperf(dir + "/ping.out");
+  c.check(dp.count > 0, "ddsperf latency figures parsed");
+
+  // 2. spg state at 1 kHz for 5 s to one subscriber.
+  const std::string sub_out = dir + "/sub.out", pub_out = dir + "/pub.out";
+  const pid_t sub = spawn({client, "--config", cfg, "--topic", "state", "--json", "--stats",
+                           "--quiet", "--duration", "60", "--idle-timeout", "2"},
+                          cfg, sub_out, dir + "/sub.err");
+  const pid_t pub = spawn({testpub, "--config", cfg, "--rate", "1000", "--wait-subscribers", "1",
+                           "--wait-timeout", "30", "--warmup", "5", "--sweeps", "0", "--linger",
+                           "0"},
+                          cfg, pub_out, dir + "/pub.err");
+  const ChildExit pe = wait_child(pub, 90), se = wait_child(sub, 90);
+  c.check(pe.exited && pe.code == 0, "1 kHz publisher ran: " + describe(pe));
+  c.check(se.exited && se.code == 0, "subscriber ran: " + describe(se));
+  std::string stats, end;
+  for (const auto& l : read_lines(sub_out)) {
+    if (json_str(l, "topic") == "stats") stats = l;
+  }
+  for (const auto& l : read_lines(pub_out)) {
+    if (json_str(l, "phase") == "END") end = l;
+  }
+  const double p50 = json_num(stats, "p50"), p99 = json_num(stats, "p99"),
+               mean = json_num(stats, "mean");
+  c.check(json_num(stats, "received") > 0 && std::isfinite(p50), "state latency figures read");
+  c.check(std::isfinite(json_num(end, "cpu_percent")), "publisher CPU figures read");
+
+  std::printf("\n=== ddsperf ping-pong (Cyclone's own, 1 kHz, %.0f round trips) ===\n", dp.count);
+  std::printf("round trip us: mean %.1f  p50 %.1f  p99 %.1f  (one way ~ half: p50 %.1f)\n",
+              dp.mean_us, dp.p50_us, dp.p99_us, dp.p50_us / 2);
+  std::printf("=== spg state stream, 1 kHz, one subscriber process ===\n");
+  std::printf("one way us (sample timestamp -> take): mean %.1f  p50 %.1f  p99 %.1f  max %.1f\n",
+              mean, p50, p99, json_num(stats, "max"));
+  std::printf("received %.0f of %.0f published, %.1f Hz, sequence gaps %.0f, missed periods %.0f\n",
+              json_num(stats, "received"), json_num(end, "states"), json_num(stats, "rate_hz"),
+              json_num(stats, "sequence_gaps"), json_num(end, "missed_periods"));
+  std::printf("publisher CPU while publishing: %.2f %% of one core (%.3f s in %.3f s); whole "
+              "process incl. DDS set-up (wait4): %.3f s\n",
+              json_num(end, "cpu_percent"), json_num(end, "cpu_s"), json_num(end, "wall_s"),
+              cpu_s(pe.usage));
+  std::printf("=== ratio ===\n");
+  std::printf("spg one-way p50 / ddsperf one-way p50 (rtt/2): %.2f\n", p50 / (dp.p50_us / 2));
+  std::printf("spg one-way p50 / ddsperf round-trip p50:      %.2f\n", p50 / dp.p50_us);
+  std::printf("spg one-way mean / ddsperf one-way mean:       %.2f\n", mean / (dp.mean_us / 2));
+  return c.result();
+}
