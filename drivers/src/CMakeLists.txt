@@ -1,7 +1,7 @@
 # spg_drivers: the driver interface, parameters, factory, sweep and calibration procedures, the
 # mock simulation and the replay driver, in one static library.
 set(SPG_DRIVERS_SOURCES
-  driver.cpp params.cpp factory.cpp sweep.cpp rig_calibration.cpp
+  driver.cpp params.cpp factory.cpp procedures.cpp sweep.cpp rig_calibration.cpp
   mock/mock_config.cpp mock/mock_physics.cpp mock/mock_driver.cpp mock/mock_devices.cpp mock/tubes.cpp
   replay/replay_driver.cpp replay/replay_recording.cpp)
 set(_srcs "")

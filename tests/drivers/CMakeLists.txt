@@ -1,0 +1,14 @@
+# Tests of the drivers (issue 4): interface, factory, limits, mock physics, faults, replay,
+# and the procedures against the mock's ground truth and the study's data.
+function(spg_driver_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE spg_drivers GTest::gtest GTest::gtest_main spg_warnings)
+  target_compile_definitions(${name} PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+spg_driver_test(spg_drivers_unit unit
+  test_params_factory.cpp test_lifecycle_limits.cpp test_mock_physics.cpp test_replay.cpp)
+spg_driver_test(spg_drivers_faults unit test_faults.cpp)
+spg_driver_test(spg_drivers_integration integration
+  test_sense_tubes.cpp test_rig_fit.cpp test_replay_vs_live.cpp)

@@ -1,0 +1,91 @@
+// The replay format and driver.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "spg/core/error.hpp"
+#include "spg/drivers/factory.hpp"
+#include "spg/drivers/replay.hpp"
+#include "spg/vision/calibration.hpp"
+
+using namespace spg;
+using namespace spg::drivers;
+
+namespace {
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kRecording =
+    "# a recorded sweep\n"
+    "sample,right_cam1_u,right_cam1_v,right_cam2_u,right_cam2_v,pressure_kpa,"
+    "left_cam1_u,left_cam1_v,left_cam2_u,left_cam2_v,note\n"
+    "# comment between rows\n"
+    "thin,703.1,360.0,387.3,360.0,0,576.9,360.0,261.1,360.0,rest\n"
+    "thin,690.5,360.0,374.7,360.0,10,589.5,360.0,273.7,360.0,\n"
+    "thin,680.0,360.0,364.2,360.0,20,600.0,360.0,284.2,360.0,x\n";
+}  // namespace
+
+TEST(ReplayFormat, ParsesNamedColumnsInAnyOrderIgnoringOthersAndComments) {
+  const auto steps = parse_replay_csv(kRecording);
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_DOUBLE_EQ(steps[1].pressure_kpa, 10.0);
+  EXPECT_DOUBLE_EQ(steps[1].observation.left_tip.cam1.u, 589.5);
+  EXPECT_DOUBLE_EQ(steps[1].observation.right_tip.cam2.u, 374.7);
+  EXPECT_FALSE(steps[1].observation.has_edges);
+  EXPECT_TRUE(steps[1].observation.undistorted);
+  // Round trip through the writer.
+  const auto again = parse_replay_csv(write_replay_csv(steps, "round trip"));
+  ASSERT_EQ(again.size(), 3u);
+  EXPECT_DOUBLE_EQ(again[2].observation.left_tip.cam2.u, 284.2);
+}
+
+TEST(ReplayFormat, BadInputNamesTheLineAndColumn) {
+  const auto reason = [](const std::string& text, std::string& msg) {
+    try {
+      parse_replay_csv(text);
+    } catch (const spg::Error& e) {
+      msg = e.what();
+      return e.reason();
+    }
+    return std::string("NO_THROW");
+  };
+  std::string msg;
+  EXPECT_EQ(reason("pressure_kpa,left_cam1_u\n0,1\n", msg), "BAD_RECORDING");
+  EXPECT_NE(msg.find("left_cam1_v"), std::string::npos) << msg;
+  std::string text = kRecording;
+  text.replace(text.find("690.5"), 5, "abc");
+  EXPECT_EQ(reason(text, msg), "BAD_RECORDING");
+  EXPECT_NE(msg.find("line 5"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("right_cam1_u"), std::string::npos) << msg;
+  EXPECT_EQ(reason("# only comments\n", msg), "BAD_RECORDING");
+}
+
+TEST(ReplayDriver, AnswersRecordedStepsAndNamesThemForOthers) {
+  const std::string rec = write_file("replay_unit.csv", kRecording);
+  const std::string cal =
+      write_file("replay_unit_cal.yaml", vision::calibration_to_string(vision::study_calibration()));
+  auto d = make_driver("replay", {{"recording", rec}, {"calibration_file", cal},
+                                  {"object_width_mm", "20.9"}});
+  ASSERT_TRUE(d->configure().ok);
+  ASSERT_TRUE(d->activate().ok);
+  EXPECT_DOUBLE_EQ(d->object_width_hint_mm(), 20.9);
+  ASSERT_TRUE(d->calibration().has_value());
+  EXPECT_EQ(d->calibration()->image_width, 1280);
+  EXPECT_DOUBLE_EQ(d->limits().max_kpa, 20.0);
+  ASSERT_TRUE(d->set_pressure_kpa(10).ok);
+  EXPECT_DOUBLE_EQ(d->read_pressure_kpa().value, 10.0);
+  Result<Frame> f = d->capture();
+  ASSERT_TRUE(f.ok());
+  ASSERT_TRUE(f.value.observation.has_value());
+  EXPECT_DOUBLE_EQ(f.value.observation->left_tip.cam1.u, 589.5);
+  Status s = d->set_pressure_kpa(15);
+  EXPECT_EQ(s.reason, "PRESSURE_NOT_RECORDED");
+  EXPECT_NE(s.detail.find("0, 10, 20"), std::string::npos) << s.detail;
+  std::cout << "  " << s.detail << "\n";
+  ASSERT_TRUE(d->vent().ok);
+  EXPECT_DOUBLE_EQ(d->read_pressure_kpa().value, 0.0);
+  EXPECT_DOUBLE_EQ(d->capture().value.observation->left_tip.cam1.u, 576.9);
+}
