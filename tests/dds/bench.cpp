@@ -1,6 +1,7 @@
 // spg-telemetry-bench TESTPUB CLIENT LOOPBACK_XML WORK_DIR
 // Benchmark (figures, no timed assertion), one invocation, one loopback config (own tag):
-//  1. Cyclone's own ddsperf ping-pong at 1 kHz (ddsperf from PATH): round-trip latency.
+//  1. Cyclone's own ddsperf ping-pong at 1 kHz (ddsperf from PATH), listener and waitset:
+//     round-trip latency.
 //  2. spg state stream at 1 kHz: publish-to-receive latency (one way, sample timestamp to take)
 //     measured by spg-telemetry --stats, and the publisher's CPU use (getrusage).
 // Prints both and their ratio. Fails only if a process fails or no figure could be read.
@@ -74,16 +75,23 @@ int main(int argc, char** argv) {
   std::printf("bench: config %s (CYCLONEDDS_URI of every child)\n", cfg.c_str());
   Checker c("bench");
 
-  // 1. ddsperf ping-pong, 1 kHz, 5 s, both waiting (bounded) for each other first.
-  const pid_t pong = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-W", "20", "-D", "9",
-                            "pong"}, cfg, dir + "/pong.out", dir + "/pong.err");
-  const pid_t ping = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-W", "20", "-D", "5",
-                            "ping", "1kHz"}, cfg, dir + "/ping.out", dir + "/ping.err");
-  const ChildExit pi = wait_child(ping, 60), po = wait_child(pong, 60);
-  c.check(pi.exited && pi.code == 0, "ddsperf ping ran: " + describe(pi));
-  c.check(po.exited && po.code == 0, "ddsperf pong ran: " + describe(po));
-  const PingFigures dp = parse_ddsperf(dir + "/ping.out");
-  c.check(dp.count > 0, "ddsperf latency figures parsed");
+  // 1. ddsperf ping-pong at 1 kHz, both waiting (bounded) for each other first; triggered by
+  //    a listener (ddsperf's default) and by a waitset (what spg-telemetry uses).
+  PingFigures dp[2];
+  const char* modes[2] = {"listener", "waitset"};
+  for (int m = 0; m < 2; ++m) {
+    const std::string base = dir + "/" + modes[m];
+    const pid_t pong = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-Qinitwait:20", "-D",
+                              "7", "pong", modes[m]}, cfg, base + "-pong.out", base + "-pong.err");
+    const pid_t ping = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-Qinitwait:20", "-D",
+                              "4", "ping", "1kHz", modes[m]}, cfg, base + "-ping.out",
+                             base + "-ping.err");
+    const ChildExit pi = wait_child(ping, 60), po = wait_child(pong, 60);
+    c.check(pi.exited && pi.code == 0, std::string("ddsperf ping ") + modes[m] + ": " + describe(pi));
+    c.check(po.exited && po.code == 0, std::string("ddsperf pong ") + modes[m] + ": " + describe(po));
+    dp[m] = parse_ddsperf(base + "-ping.out");
+    c.check(dp[m].count > 0, std::string("ddsperf ") + modes[m] + " latency figures parsed");
+  }
 
   // 2. spg state at 1 kHz for 5 s to one subscriber.
   const std::string sub_out = dir + "/sub.out", pub_out = dir + "/pub.out";
@@ -109,9 +117,12 @@ int main(int argc, char** argv) {
   c.check(json_num(stats, "received") > 0 && std::isfinite(p50), "state latency figures read");
   c.check(std::isfinite(json_num(end, "cpu_percent")), "publisher CPU figures read");
 
-  std::printf("\n=== ddsperf ping-pong (Cyclone's own, 1 kHz, %.0f round trips) ===\n", dp.count);
-  std::printf("round trip us: mean %.1f  p50 %.1f  p99 %.1f  (one way ~ half: p50 %.1f)\n",
-              dp.mean_us, dp.p50_us, dp.p99_us, dp.p50_us / 2);
+  for (int m = 0; m < 2; ++m) {
+    std::printf("\n=== ddsperf ping-pong (Cyclone's own, 1 kHz, %s, %.0f round trips) ===\n",
+                modes[m], dp[m].count);
+    std::printf("round trip us: mean %.1f  p50 %.1f  p99 %.1f  (one way ~ half: p50 %.1f)\n",
+                dp[m].mean_us, dp[m].p50_us, dp[m].p99_us, dp[m].p50_us / 2);
+  }
   std::printf("=== spg state stream, 1 kHz, one subscriber process ===\n");
   std::printf("one way us (sample timestamp -> take): mean %.1f  p50 %.1f  p99 %.1f  max %.1f\n",
               mean, p50, p99, json_num(stats, "max"));
@@ -122,9 +133,10 @@ int main(int argc, char** argv) {
               "process incl. DDS set-up (wait4): %.3f s\n",
               json_num(end, "cpu_percent"), json_num(end, "cpu_s"), json_num(end, "wall_s"),
               cpu_s(pe.usage));
-  std::printf("=== ratio ===\n");
-  std::printf("spg one-way p50 / ddsperf one-way p50 (rtt/2): %.2f\n", p50 / (dp.p50_us / 2));
-  std::printf("spg one-way p50 / ddsperf round-trip p50:      %.2f\n", p50 / dp.p50_us);
-  std::printf("spg one-way mean / ddsperf one-way mean:       %.2f\n", mean / (dp.mean_us / 2));
+  std::printf("=== ratio (spg one way / ddsperf one way = rtt/2) ===\n");
+  for (int m = 0; m < 2; ++m) {
+    std::printf("vs ddsperf %-8s  p50 %.2f  mean %.2f   (spg one way p50 / ddsperf rtt p50: %.2f)\n",
+                modes[m], p50 / (dp[m].p50_us / 2), mean / (dp[m].mean_us / 2), p50 / dp[m].p50_us);
+  }
   return c.result();
 }

@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
   app.add_option("--operation-id", op, "Operation id prefix");
   app.add_option("--sweeps", sweeps, "Number of sweeps (0: state only)");
   app.add_option("--steps", steps, "Progress steps per sweep");
-  app.add_option("--wait-subscribers", wait_subscribers, "Wait for N readers on every topic");
+  app.add_option("--wait-subscribers", wait_subscribers,
+                 "Wait for N readers on every topic (state only if --sweeps 0)");
   app.add_option("--wait-timeout", wait_timeout_s);
   app.add_option("--warmup", warmup_s, "Idle state publishing before the sweeps, s");
   app.add_option("--sweep-duration", sweep_s, "Duration of one sweep, s");
@@ -131,8 +132,10 @@ int main(int argc, char** argv) {
   const auto wait_end = Clock::now() + std::chrono::duration<double>(wait_timeout_s);
   while (wait_subscribers > 0 && !g_stop.load()) {
     const auto st = pub->stats();
-    if (st.state_subscribers >= wait_subscribers && st.event_subscribers >= wait_subscribers &&
-        st.profile_subscribers >= wait_subscribers) {
+    const bool sweeping = sweeps > 0;  // state only: event and profile readers not needed
+    if (st.state_subscribers >= wait_subscribers &&
+        (!sweeping || (st.event_subscribers >= wait_subscribers &&
+                       st.profile_subscribers >= wait_subscribers))) {
       break;
     }
     if (Clock::now() > wait_end) {
