@@ -1,0 +1,91 @@
+#pragma once
+// C++ client of spgd's spg.v1 Gripper service. Every call carries a deadline (the client's
+// timeout) and either returns the response message or throws RpcError with the canonical status
+// code, the message and the spg.v1.ErrorDetail the server attached. The gRPC stub and channel stay
+// inside the implementation; only the generated messages are part of this interface.
+#include <grpcpp/support/status_code_enum.h>
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "spg/v1/error.pb.h"
+#include "spg/v1/gripper.pb.h"
+
+namespace spg::client {
+
+/// Name of a canonical status code as google/rpc/code.proto spells it ("OUT_OF_RANGE").
+const char* status_code_name(grpc::StatusCode code);
+
+/// A call that did not return OK.
+class RpcError : public std::runtime_error {
+ public:
+  RpcError(grpc::StatusCode code, std::string status_message, v1::ErrorDetail detail);
+
+  grpc::StatusCode code() const noexcept { return code_; }
+  const char* code_name() const noexcept { return status_code_name(code_); }
+  /// The status message as the server sent it ("[REASON] text").
+  const std::string& status_message() const noexcept { return status_message_; }
+  /// The detail from the `spg-error-bin` trailer; its reason is recovered from the message's
+  /// "[REASON]" prefix when the trailer is absent.
+  const v1::ErrorDetail& detail() const noexcept { return detail_; }
+  const std::string& reason() const noexcept { return detail_.reason(); }
+
+ private:
+  grpc::StatusCode code_;
+  std::string status_message_;
+  v1::ErrorDetail detail_;
+};
+
+/// "CODE: REASON: text" for people (the "[REASON] " prefix of the message folded in).
+std::string describe(const RpcError& error);
+
+struct ClientOptions {
+  std::string address = "127.0.0.1:50051";  ///< host:port of spgd
+  std::chrono::milliseconds timeout{60000};  ///< deadline of every call, from its start
+};
+
+class Client {
+ public:
+  explicit Client(ClientOptions options = {});
+  ~Client();
+  Client(const Client&);
+  Client& operator=(const Client&);
+  Client(Client&&) noexcept;
+  Client& operator=(Client&&) noexcept;
+
+  const ClientOptions& options() const noexcept { return options_; }
+  /// A client on the same channel whose calls use another deadline.
+  Client with_timeout(std::chrono::milliseconds timeout) const;
+  /// Waits (at most the timeout) until the channel is connected; false if it never was.
+  bool wait_connected() const;
+
+  v1::FitSPAModelResponse fit_model(const v1::FitSPAModelRequest& request) const;
+  v1::SenseStiffnessResponse sense(const v1::SenseStiffnessRequest& request = {}) const;
+  v1::GraspResponse grasp(const v1::GraspRequest& request) const;
+  v1::ReleaseResponse release() const;
+  v1::StopResponse stop() const;
+  v1::GetStateResponse get_state() const;
+  v1::GetInfoResponse get_info() const;
+
+  v1::ListModelsResponse list_models() const;
+  /// Empty id: the active model.
+  v1::SpaModel get_model(const std::string& id = {}) const;
+  v1::SpaModel set_active_model(const std::string& id) const;
+  /// limit 0: all, newest first.
+  v1::ListProfilesResponse list_profiles(unsigned limit = 0) const;
+  /// Empty id: the latest profile.
+  v1::StiffnessProfile get_profile(const std::string& id = {}) const;
+  v1::ListTemplatesResponse list_templates() const;
+  v1::StiffnessTemplate get_template(const std::string& label) const;
+  v1::ImportTemplateResponse import_template(const v1::ImportTemplateRequest& request) const;
+  v1::ListOperationsResponse list_operations(unsigned limit = 0) const;
+
+ private:
+  struct Impl;
+  ClientOptions options_;
+  std::shared_ptr<Impl> impl_;  ///< shared by copies: one channel
+};
+
+}  // namespace spg::client

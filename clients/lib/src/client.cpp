@@ -1,0 +1,186 @@
+#include "spg/client/client.hpp"
+
+#include <grpcpp/grpcpp.h>
+
+#include <utility>
+
+#include "spg/v1/gripper.grpc.pb.h"
+
+namespace spg::client {
+namespace {
+
+constexpr const char* kErrorTrailer = "spg-error-bin";
+
+/// Reason in a "[REASON] text" message, empty if the message does not start that way.
+std::string bracket_reason(const std::string& message) {
+  if (message.size() < 3 || message[0] != '[') return {};
+  const auto end = message.find(']');
+  if (end == std::string::npos || end == 1) return {};
+  return message.substr(1, end - 1);
+}
+
+v1::ErrorDetail detail_of(const grpc::Status& status, const grpc::ClientContext& context) {
+  v1::ErrorDetail detail;
+  const auto& trailers = context.GetServerTrailingMetadata();
+  const auto it = trailers.find(kErrorTrailer);
+  if (it != trailers.end()) {
+    detail.ParseFromArray(it->second.data(), static_cast<int>(it->second.size()));
+  }
+  if (detail.reason().empty()) detail.set_reason(bracket_reason(status.error_message()));
+  return detail;
+}
+
+}  // namespace
+
+const char* status_code_name(grpc::StatusCode code) {
+  switch (code) {
+    case grpc::StatusCode::OK: return "OK";
+    case grpc::StatusCode::CANCELLED: return "CANCELLED";
+    case grpc::StatusCode::UNKNOWN: return "UNKNOWN";
+    case grpc::StatusCode::INVALID_ARGUMENT: return "INVALID_ARGUMENT";
+    case grpc::StatusCode::DEADLINE_EXCEEDED: return "DEADLINE_EXCEEDED";
+    case grpc::StatusCode::NOT_FOUND: return "NOT_FOUND";
+    case grpc::StatusCode::ALREADY_EXISTS: return "ALREADY_EXISTS";
+    case grpc::StatusCode::PERMISSION_DENIED: return "PERMISSION_DENIED";
+    case grpc::StatusCode::RESOURCE_EXHAUSTED: return "RESOURCE_EXHAUSTED";
+    case grpc::StatusCode::FAILED_PRECONDITION: return "FAILED_PRECONDITION";
+    case grpc::StatusCode::ABORTED: return "ABORTED";
+    case grpc::StatusCode::OUT_OF_RANGE: return "OUT_OF_RANGE";
+    case grpc::StatusCode::UNIMPLEMENTED: return "UNIMPLEMENTED";
+    case grpc::StatusCode::INTERNAL: return "INTERNAL";
+    case grpc::StatusCode::UNAVAILABLE: return "UNAVAILABLE";
+    case grpc::StatusCode::DATA_LOSS: return "DATA_LOSS";
+    case grpc::StatusCode::UNAUTHENTICATED: return "UNAUTHENTICATED";
+    default: return "UNKNOWN";
+  }
+}
+
+RpcError::RpcError(grpc::StatusCode code, std::string status_message, v1::ErrorDetail detail)
+    : std::runtime_error(std::string(status_code_name(code)) + ": " + status_message),
+      code_(code),
+      status_message_(std::move(status_message)),
+      detail_(std::move(detail)) {}
+
+std::string describe(const RpcError& error) {
+  std::string text = error.code_name();
+  std::string message = error.status_message();
+  const std::string prefix = bracket_reason(message);
+  if (!prefix.empty()) {
+    message.erase(0, prefix.size() + 2);
+    if (!message.empty() && message[0] == ' ') message.erase(0, 1);
+  }
+  const std::string& reason = error.reason().empty() ? prefix : error.reason();
+  if (!reason.empty()) text += ": " + reason;
+  if (!message.empty()) text += ": " + message;
+  return text;
+}
+
+struct Client::Impl {
+  std::shared_ptr<grpc::Channel> channel;
+  std::unique_ptr<v1::Gripper::Stub> stub;
+};
+
+namespace {
+
+template <class Response, class Request, class Method>
+Response invoke(v1::Gripper::Stub& stub, Method method, const Request& request,
+                std::chrono::milliseconds timeout) {
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + timeout);
+  Response response;
+  const grpc::Status status = (stub.*method)(&context, request, &response);
+  if (!status.ok()) {
+    throw RpcError(status.error_code(), status.error_message(), detail_of(status, context));
+  }
+  return response;
+}
+
+}  // namespace
+
+#define SPG_CALL(Response, Method, request) \
+  invoke<v1::Response>(*impl_->stub, &v1::Gripper::Stub::Method, request, options_.timeout)
+
+Client::Client(ClientOptions options)
+    : options_(std::move(options)), impl_(std::make_shared<Impl>()) {
+  impl_->channel = grpc::CreateChannel(options_.address, grpc::InsecureChannelCredentials());
+  impl_->stub = v1::Gripper::NewStub(impl_->channel);
+}
+
+Client::~Client() = default;
+Client::Client(const Client&) = default;
+Client& Client::operator=(const Client&) = default;
+Client::Client(Client&&) noexcept = default;
+Client& Client::operator=(Client&&) noexcept = default;
+
+Client Client::with_timeout(std::chrono::milliseconds timeout) const {
+  Client copy(*this);
+  copy.options_.timeout = timeout;
+  return copy;
+}
+
+bool Client::wait_connected() const {
+  return impl_->channel->WaitForConnected(std::chrono::system_clock::now() + options_.timeout);
+}
+
+v1::FitSPAModelResponse Client::fit_model(const v1::FitSPAModelRequest& request) const {
+  return SPG_CALL(FitSPAModelResponse, FitSPAModel, request);
+}
+v1::SenseStiffnessResponse Client::sense(const v1::SenseStiffnessRequest& request) const {
+  return SPG_CALL(SenseStiffnessResponse, SenseStiffness, request);
+}
+v1::GraspResponse Client::grasp(const v1::GraspRequest& request) const {
+  return SPG_CALL(GraspResponse, Grasp, request);
+}
+v1::ReleaseResponse Client::release() const {
+  return SPG_CALL(ReleaseResponse, Release, v1::ReleaseRequest{});
+}
+v1::StopResponse Client::stop() const { return SPG_CALL(StopResponse, Stop, v1::StopRequest{}); }
+v1::GetStateResponse Client::get_state() const {
+  return SPG_CALL(GetStateResponse, GetState, v1::GetStateRequest{});
+}
+v1::GetInfoResponse Client::get_info() const {
+  return SPG_CALL(GetInfoResponse, GetInfo, v1::GetInfoRequest{});
+}
+v1::ListModelsResponse Client::list_models() const {
+  return SPG_CALL(ListModelsResponse, ListModels, v1::ListModelsRequest{});
+}
+v1::SpaModel Client::get_model(const std::string& id) const {
+  v1::GetModelRequest request;
+  request.set_id(id);
+  return SPG_CALL(SpaModel, GetModel, request);
+}
+v1::SpaModel Client::set_active_model(const std::string& id) const {
+  v1::SetActiveModelRequest request;
+  request.set_id(id);
+  return SPG_CALL(SpaModel, SetActiveModel, request);
+}
+v1::ListProfilesResponse Client::list_profiles(unsigned limit) const {
+  v1::ListProfilesRequest request;
+  request.set_limit(limit);
+  return SPG_CALL(ListProfilesResponse, ListProfiles, request);
+}
+v1::StiffnessProfile Client::get_profile(const std::string& id) const {
+  v1::GetProfileRequest request;
+  request.set_id(id);
+  return SPG_CALL(StiffnessProfile, GetProfile, request);
+}
+v1::ListTemplatesResponse Client::list_templates() const {
+  return SPG_CALL(ListTemplatesResponse, ListTemplates, v1::ListTemplatesRequest{});
+}
+v1::StiffnessTemplate Client::get_template(const std::string& label) const {
+  v1::GetTemplateRequest request;
+  request.set_label(label);
+  return SPG_CALL(StiffnessTemplate, GetTemplate, request);
+}
+v1::ImportTemplateResponse Client::import_template(const v1::ImportTemplateRequest& request) const {
+  return SPG_CALL(ImportTemplateResponse, ImportTemplate, request);
+}
+v1::ListOperationsResponse Client::list_operations(unsigned limit) const {
+  v1::ListOperationsRequest request;
+  request.set_limit(limit);
+  return SPG_CALL(ListOperationsResponse, ListOperations, request);
+}
+
+#undef SPG_CALL
+
+}  // namespace spg::client

@@ -1,0 +1,104 @@
+#include "app.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "output.hpp"
+
+namespace spg::ctl {
+
+const client::Client& Context::client() {
+  if (!client_) {
+    client::ClientOptions options;
+    options.address = global.address;
+    options.timeout = std::chrono::milliseconds(std::llround(global.timeout_s * 1000.0));
+    client_ = std::make_unique<client::Client>(options);
+  }
+  return *client_;
+}
+
+void Context::print(const google::protobuf::Message& message, const std::function<void()>& human) {
+  if (global.json) {
+    out << to_json(message);
+  } else {
+    human();
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LocalError("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Context ctx(out, err);
+  CLI::App app("spgctl: command line client of spgd, the soft pneumatic gripper daemon", "spgctl");
+  app.fallthrough();
+  app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 success; 1 the call failed (stderr: CODE: REASON: message); 2 usage error;\n"
+      "3 local failure (unreadable file, gnuplot).");
+  app.add_option("--address", ctx.global.address, "spgd address host:port")
+      ->capture_default_str();
+  app.add_option("--timeout", ctx.global.timeout_s, "deadline of each call, seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--json", ctx.global.json,
+               "print the response as proto3 JSON (proto field names, defaults included)");
+
+  add_system_commands(app, ctx);
+  add_model_commands(app, ctx);
+  add_sense_commands(app, ctx);
+  add_grasp_commands(app, ctx);
+  add_template_commands(app, ctx);
+  add_plot_commands(app, ctx);
+
+  // Name an unknown subcommand (CLI11 would only say that one is required).
+  for (size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--address" || args[i] == "--timeout") {
+      ++i;
+      continue;
+    }
+    if (args[i].empty() || args[i][0] == '-') continue;
+    const auto known = app.get_subcommands([&](CLI::App* sub) { return sub->check_name(args[i]); });
+    if (known.empty()) {
+      err << "spgctl: unknown subcommand '" << args[i] << "'\n(see spgctl --help)\n";
+      return kExitUsage;
+    }
+    break;
+  }
+  // CLI11 wants argv in reverse order without the program name.
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  if (!reversed.empty()) reversed.pop_back();
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    err << "spgctl: " << e.what() << "\n(see spgctl --help)\n";
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    err << "spgctl: " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const client::RpcError& e) {
+    err << client::describe(e) << '\n';
+    return kExitRpc;
+  } catch (const LocalError& e) {
+    err << "spgctl: " << e.what() << '\n';
+    return kExitLocal;
+  } catch (const std::exception& e) {
+    err << "spgctl: " << e.what() << '\n';
+    return kExitLocal;
+  }
+  return kExitOk;
+}
+
+}  // namespace spg::ctl

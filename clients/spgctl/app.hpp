@@ -1,0 +1,75 @@
+#pragma once
+// spgctl: every RPC of spgd's spg.v1 Gripper service as a subcommand.
+//
+// Exit status: 0 success; 1 the call failed (stderr: "CODE: REASON: message"); 2 usage error;
+// 3 a local failure (unreadable file, plotting tool failed).
+#include <google/protobuf/message.h>
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "spg/client/client.hpp"
+
+namespace spg::ctl {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRpc = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitLocal = 3;
+
+/// A failure on this side of the wire (file, tool, bad value found after parsing).
+class LocalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// Arguments that parse but do not make sense together.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GlobalOptions {
+  std::string address = "127.0.0.1:50051";
+  double timeout_s = 60.0;
+  bool json = false;
+};
+
+/// What a subcommand's action gets: the options, the streams and a client built on demand.
+class Context {
+ public:
+  Context(std::ostream& out_stream, std::ostream& err_stream)
+      : out(out_stream), err(err_stream) {}
+  GlobalOptions global;
+  std::ostream& out;
+  std::ostream& err;
+  const client::Client& client();
+  /// Prints `message` as JSON when --json, else runs `human`.
+  void print(const google::protobuf::Message& message, const std::function<void()>& human);
+
+ private:
+  std::unique_ptr<client::Client> client_;
+};
+
+/// Each registers its subcommands; the actions run after parsing, inside run().
+void add_system_commands(CLI::App& app, Context& ctx);    // info, state, release, stop, operations
+void add_model_commands(CLI::App& app, Context& ctx);     // fit-model, models
+void add_sense_commands(CLI::App& app, Context& ctx);     // sense, profiles
+void add_grasp_commands(CLI::App& app, Context& ctx);     // grasp
+void add_template_commands(CLI::App& app, Context& ctx);  // templates
+void add_plot_commands(CLI::App& app, Context& ctx);      // plot
+
+/// Parses argv, runs the chosen subcommand, returns the exit status.
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// Whole file as text; throws LocalError naming the path.
+std::string read_text_file(const std::string& path);
+
+/// From a compression-test table keeps delta_o_mm and the column `<label>_n` (or the single
+/// force column, renamed to `<label>_n`). Throws UsageError when there is no such column.
+std::string select_template_column(const std::string& csv, const std::string& label);
+
+}  // namespace spg::ctl

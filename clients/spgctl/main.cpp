@@ -1,0 +1,9 @@
+// spgctl: see app.hpp.
+#include <iostream>
+
+#include "app.hpp"
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  return spg::ctl::run(args, std::cout, std::cerr);
+}
