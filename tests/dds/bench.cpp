@@ -81,14 +81,17 @@ int main(int argc, char** argv) {
   const char* modes[2] = {"listener", "waitset"};
   for (int m = 0; m < 2; ++m) {
     const std::string base = dir + "/" + modes[m];
-    const pid_t pong = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-Qinitwait:20", "-D",
-                              "7", "pong", modes[m]}, cfg, base + "-pong.out", base + "-pong.err");
-    const pid_t ping = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-Qinitwait:20", "-D",
-                              "4", "ping", "1kHz", modes[m]}, cfg, base + "-ping.out",
-                             base + "-ping.err");
+    const pid_t pong = spawn(
+        {"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-Qinitwait:20", "-D", "7", "pong", modes[m]},
+        cfg, base + "-pong.out", base + "-pong.err");
+    const pid_t ping = spawn({"/usr/bin/env", "ddsperf", "-Qminmatch:1", "-Qinitwait:20", "-D", "4",
+                              "ping", "1kHz", modes[m]},
+                             cfg, base + "-ping.out", base + "-ping.err");
     const ChildExit pi = wait_child(ping, 60), po = wait_child(pong, 60);
-    c.check(pi.exited && pi.code == 0, std::string("ddsperf ping ") + modes[m] + ": " + describe(pi));
-    c.check(po.exited && po.code == 0, std::string("ddsperf pong ") + modes[m] + ": " + describe(po));
+    c.check(pi.exited && pi.code == 0,
+            std::string("ddsperf ping ") + modes[m] + ": " + describe(pi));
+    c.check(po.exited && po.code == 0,
+            std::string("ddsperf pong ") + modes[m] + ": " + describe(po));
     dp[m] = parse_ddsperf(base + "-ping.out");
     c.check(dp[m].count > 0, std::string("ddsperf ") + modes[m] + " latency figures parsed");
   }
@@ -98,10 +101,10 @@ int main(int argc, char** argv) {
   const pid_t sub = spawn({client, "--config", cfg, "--topic", "state", "--json", "--stats",
                            "--quiet", "--duration", "60", "--idle-timeout", "2"},
                           cfg, sub_out, dir + "/sub.err");
-  const pid_t pub = spawn({testpub, "--config", cfg, "--rate", "1000", "--wait-subscribers", "1",
-                           "--wait-timeout", "30", "--warmup", "5", "--sweeps", "0", "--linger",
-                           "0"},
-                          cfg, pub_out, dir + "/pub.err");
+  const pid_t pub =
+      spawn({testpub, "--config", cfg, "--rate", "1000", "--wait-subscribers", "1",
+             "--wait-timeout", "30", "--warmup", "5", "--sweeps", "0", "--linger", "0"},
+            cfg, pub_out, dir + "/pub.err");
   const ChildExit pe = wait_child(pub, 90), se = wait_child(sub, 90);
   c.check(pe.exited && pe.code == 0, "1 kHz publisher ran: " + describe(pe));
   c.check(se.exited && se.code == 0, "subscriber ran: " + describe(se));
@@ -129,14 +132,16 @@ int main(int argc, char** argv) {
   std::printf("received %.0f of %.0f published, %.1f Hz, sequence gaps %.0f, missed periods %.0f\n",
               json_num(stats, "received"), json_num(end, "states"), json_num(stats, "rate_hz"),
               json_num(stats, "sequence_gaps"), json_num(end, "missed_periods"));
-  std::printf("publisher CPU while publishing: %.2f %% of one core (%.3f s in %.3f s); whole "
-              "process incl. DDS set-up (wait4): %.3f s\n",
-              json_num(end, "cpu_percent"), json_num(end, "cpu_s"), json_num(end, "wall_s"),
-              cpu_s(pe.usage));
+  std::printf(
+      "publisher CPU while publishing: %.2f %% of one core (%.3f s in %.3f s); whole "
+      "process incl. DDS set-up (wait4): %.3f s\n",
+      json_num(end, "cpu_percent"), json_num(end, "cpu_s"), json_num(end, "wall_s"),
+      cpu_s(pe.usage));
   std::printf("=== ratio (spg one way / ddsperf one way = rtt/2) ===\n");
   for (int m = 0; m < 2; ++m) {
-    std::printf("vs ddsperf %-8s  p50 %.2f  mean %.2f   (spg one way p50 / ddsperf rtt p50: %.2f)\n",
-                modes[m], p50 / (dp[m].p50_us / 2), mean / (dp[m].mean_us / 2), p50 / dp[m].p50_us);
+    std::printf(
+        "vs ddsperf %-8s  p50 %.2f  mean %.2f   (spg one way p50 / ddsperf rtt p50: %.2f)\n",
+        modes[m], p50 / (dp[m].p50_us / 2), mean / (dp[m].mean_us / 2), p50 / dp[m].p50_us);
   }
   return c.result();
 }

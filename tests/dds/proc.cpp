@@ -1,5 +1,6 @@
 #include "proc.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -10,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -141,9 +141,7 @@ std::vector<std::string> read_lines(const std::string& path) {
   return out;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string json_str(const std::string& line, const std::string& key) {
   const std::string k = "\"" + key + "\":\"";

@@ -10,7 +10,7 @@
 namespace spg::ddstest {
 
 struct ChildExit {
-  bool exited = false;     ///< normal exit (code valid)
+  bool exited = false;  ///< normal exit (code valid)
   int code = -1;
   int signal = 0;          ///< killed by this signal
   bool timed_out = false;  ///< did not end within the bound: SIGKILLed by us

@@ -18,8 +18,8 @@ int late_joiner(const Env& env) {
   const bool played = wait_for_text(pub_out, "PLAY_DONE", pub, 60);
   c.check(played, "publisher played both sweeps before the subscriber started");
   const std::string out = env.dir + "/late.out";
-  const pid_t sub = spawn({env.client, "--config", env.config, "--topic", "profile,event",
-                           "--json", "--count", "11", "--duration", "30"},
+  const pid_t sub = spawn({env.client, "--config", env.config, "--topic", "profile,event", "--json",
+                           "--count", "11", "--duration", "30"},
                           env.config, out, env.dir + "/late.err");
   const ChildExit se = wait_child(sub, 60);
   c.check(se.exited && se.code == 0, "late subscriber got its 11 samples: " + describe(se));
@@ -28,8 +28,8 @@ int late_joiner(const Env& env) {
   c.check(pe.exited && pe.code == 0, "publisher ended cleanly on SIGTERM: " + describe(pe));
 
   const auto profiles = lines_of(out, "profile");
-  c.check(profiles.size() == 1, "exactly one profile (the latest): " +
-                                    std::to_string(profiles.size()));
+  c.check(profiles.size() == 1,
+          "exactly one profile (the latest): " + std::to_string(profiles.size()));
   c.check(!profiles.empty() && json_str(profiles[0], "profile_id") == "op-late-2-profile" &&
               json_num(profiles[0], "sequence_number") == 2,
           "it is the second sweep's profile (op-late-2-profile, sequence 2)");
@@ -38,8 +38,8 @@ int late_joiner(const Env& env) {
   for (size_t i = 0; in_order && i < events.size(); ++i) {
     in_order = json_num(events[i], "sequence_number") == static_cast<double>(i + 1);
   }
-  c.check(in_order, "all 10 recent events, sequence 1..10 in order: got " +
-                        std::to_string(events.size()));
+  c.check(in_order,
+          "all 10 recent events, sequence 1..10 in order: got " + std::to_string(events.size()));
   c.check(!events.empty() && json_str(events.front(), "kind") == "EVENT_STARTED" &&
               json_str(events.front(), "operation_id") == "op-late-1" &&
               json_str(events.back(), "kind") == "EVENT_COMPLETED" &&
@@ -81,8 +81,9 @@ int bad_config(const Env& env) {
                   {env.testpub, "--config", mismatch, "--sweeps", "0", "--warmup", "0"},
                   "DDS domain 0 with config '" + mismatch + "'");
   const std::string unknown = env.dir + "/unknown-setting.xml";
-  write_text(unknown, "<CycloneDDS><Domain id=\"any\"><General><NoSuchSetting>1</NoSuchSetting>"
-                      "</General></Domain></CycloneDDS>\n");
+  write_text(unknown,
+             "<CycloneDDS><Domain id=\"any\"><General><NoSuchSetting>1</NoSuchSetting>"
+             "</General></Domain></CycloneDDS>\n");
   expect_reported(c, env, "unknown-setting",
                   {env.testpub, "--config", unknown, "--sweeps", "0", "--warmup", "0"},
                   "NoSuchSetting: unknown element");
@@ -95,10 +96,10 @@ int bad_config(const Env& env) {
   write_text(no_nic, xml);
   expect_reported(c, env, "no-such-interface",
                   {env.testpub, "--config", no_nic, "--sweeps", "0", "--warmup", "0"}, "DDS");
-  expect_reported(c, env, "domain-out-of-range",
-                  {env.testpub, "--config", env.config, "--domain", "500", "--sweeps", "0",
-                   "--warmup", "0"},
-                  "out of range");
+  expect_reported(
+      c, env, "domain-out-of-range",
+      {env.testpub, "--config", env.config, "--domain", "500", "--sweeps", "0", "--warmup", "0"},
+      "out of range");
   expect_reported(c, env, "client-missing-file",
                   {env.client, "--config", missing, "--duration", "1"},
                   "cannot read Cyclone DDS config");

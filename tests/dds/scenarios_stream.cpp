@@ -21,8 +21,9 @@ std::vector<std::string> lines_of(const std::string& path, const std::string& to
 namespace {
 
 std::vector<std::string> subscriber_argv(const Env& env, const std::string& filter) {
-  std::vector<std::string> a{env.client, "--config", env.config, "--topic", "state,event,profile",
-                             "--json", "--stats", "--duration", "90", "--idle-timeout", "3"};
+  std::vector<std::string> a{env.client, "--config", env.config,   "--topic", "state,event,profile",
+                             "--json",   "--stats",  "--duration", "90",      "--idle-timeout",
+                             "3"};
   if (!filter.empty()) {
     a.insert(a.end(), {"--gripper-id", filter});
   }
@@ -68,10 +69,28 @@ int fanout(const Env& env) {
   Checker c("fanout");
   const int steps = 10;
   const std::string pub_out = env.dir + "/pub.out";
-  const pid_t pub = spawn({env.testpub, "--config", env.config, "--gripper-id", "gripper-A",
-                           "--operation-id", "op-fanout", "--rate", "100", "--wait-subscribers",
-                           "4", "--wait-timeout", "60", "--warmup", "1", "--sweeps", "1",
-                           "--steps", std::to_string(steps), "--sweep-duration", "5", "--linger",
+  const pid_t pub = spawn({env.testpub,
+                           "--config",
+                           env.config,
+                           "--gripper-id",
+                           "gripper-A",
+                           "--operation-id",
+                           "op-fanout",
+                           "--rate",
+                           "100",
+                           "--wait-subscribers",
+                           "4",
+                           "--wait-timeout",
+                           "60",
+                           "--warmup",
+                           "1",
+                           "--sweeps",
+                           "1",
+                           "--steps",
+                           std::to_string(steps),
+                           "--sweep-duration",
+                           "5",
+                           "--linger",
                            "1"},
                           env.config, pub_out, env.dir + "/pub.err");
   std::vector<pid_t> subs;
@@ -110,8 +129,8 @@ int fanout(const Env& env) {
                 json_num(st, "reordered") == 0 && json_num(st, "received") > 0,
             who + "--stats reports no sequence gap");
     std::printf("  %s state %g samples, %.1f Hz, latency us p50 %.1f p99 %.1f max %.1f\n",
-                who.c_str(), json_num(st, "received"), json_num(st, "rate_hz"),
-                json_num(st, "p50"), json_num(st, "p99"), json_num(st, "max"));
+                who.c_str(), json_num(st, "received"), json_num(st, "rate_hz"), json_num(st, "p50"),
+                json_num(st, "p99"), json_num(st, "max"));
     c.check(sweep_events_ok(lines_of(out, "event"), "op-fanout", steps),
             who + "saw STARTED, PROGRESS 1..10 of 10, COMPLETED in order");
     const auto profiles = lines_of(out, "profile");
@@ -126,33 +145,52 @@ int two_grippers(const Env& env) {
   Checker c("two-grippers");
   std::vector<pid_t> pubs;
   for (const std::string g : {"A", "B"}) {
-    pubs.push_back(spawn({env.testpub, "--config", env.config, "--gripper-id", "gripper-" + g,
-                          "--operation-id", "op-" + g, "--wait-subscribers", "2",
-                          "--wait-timeout", "60", "--warmup", "1", "--sweeps", "1", "--steps",
-                          "2", "--sweep-duration", "1", "--linger", "1"},
+    pubs.push_back(spawn({env.testpub,
+                          "--config",
+                          env.config,
+                          "--gripper-id",
+                          "gripper-" + g,
+                          "--operation-id",
+                          "op-" + g,
+                          "--wait-subscribers",
+                          "2",
+                          "--wait-timeout",
+                          "60",
+                          "--warmup",
+                          "1",
+                          "--sweeps",
+                          "1",
+                          "--steps",
+                          "2",
+                          "--sweep-duration",
+                          "1",
+                          "--linger",
+                          "1"},
                          env.config, env.dir + "/pub" + g + ".out", env.dir + "/pub" + g + ".err"));
   }
-  const pid_t only_a = spawn(subscriber_argv(env, "gripper-A"), env.config, env.dir + "/a.out",
-                             env.dir + "/a.err");
-  const pid_t all = spawn(subscriber_argv(env, ""), env.config, env.dir + "/all.out",
-                          env.dir + "/all.err");
+  const pid_t only_a =
+      spawn(subscriber_argv(env, "gripper-A"), env.config, env.dir + "/a.out", env.dir + "/a.err");
+  const pid_t all =
+      spawn(subscriber_argv(env, ""), env.config, env.dir + "/all.out", env.dir + "/all.err");
   for (const pid_t p : pubs) {
     const ChildExit e = wait_child(p, 100);
     c.check(e.exited && e.code == 0, "publisher ended cleanly: " + describe(e));
   }
   const ChildExit ea = wait_child(only_a, 100), eall = wait_child(all, 100);
   c.check(ea.exited && ea.code == 0, "filtered subscriber ended by itself: " + describe(ea));
-  c.check(eall.exited && eall.code == 0, "unfiltered subscriber ended by itself: " + describe(eall));
+  c.check(eall.exited && eall.code == 0,
+          "unfiltered subscriber ended by itself: " + describe(eall));
 
   // Filtered by key: only gripper-A on every topic.
   std::map<std::string, std::set<std::string>> ids_a, ids_all;
   for (const std::string t : {"state", "event", "profile"}) {
-    for (const auto& l : lines_of(env.dir + "/a.out", t)) ids_a[t].insert(json_str(l, "gripper_id"));
+    for (const auto& l : lines_of(env.dir + "/a.out", t))
+      ids_a[t].insert(json_str(l, "gripper_id"));
     for (const auto& l : lines_of(env.dir + "/all.out", t)) {
       ids_all[t].insert(json_str(l, "gripper_id"));
     }
-    c.check(ids_a[t] == std::set<std::string>{"gripper-A"}, "--gripper-id gripper-A: " + t +
-                                                                " samples of gripper-A only");
+    c.check(ids_a[t] == std::set<std::string>{"gripper-A"},
+            "--gripper-id gripper-A: " + t + " samples of gripper-A only");
     c.check(ids_all[t] == std::set<std::string>({"gripper-A", "gripper-B"}),
             "no filter: " + t + " samples of both grippers");
   }

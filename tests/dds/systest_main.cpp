@@ -7,8 +7,10 @@
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::fprintf(stderr, "usage: %s fanout|late-joiner|two-grippers|bad-config TESTPUB CLIENT "
-                 "LOOPBACK_XML WORK_DIR\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s fanout|late-joiner|two-grippers|bad-config TESTPUB CLIENT "
+                 "LOOPBACK_XML WORK_DIR\n",
+                 argv[0]);
     return 2;
   }
   using namespace spg::ddstest;

@@ -2,9 +2,9 @@
 // state at a fixed rate (idle warm-up, sensing during the sweep) plus STARTED / PROGRESS k of n /
 // COMPLETED events and the sweep's profile. Prints one JSON line per phase on stdout.
 // Bounded: every phase has a duration; SIGINT/SIGTERM end the linger phase early.
-#include <CLI/CLI.hpp>
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -185,16 +185,17 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   const double cpu = cpu_s() - cpu0;
   const auto st = pub->stats();
-  std::printf("{\"phase\":\"END\",\"gripper_id\":\"%s\",\"states\":%llu,\"sensing_states\":%llu,"
-              "\"events\":%llu,\"profiles\":%llu,\"publish_errors\":%llu,\"missed_periods\":%llu,"
-              "\"rate_hz\":%.1f,\"wall_s\":%.3f,\"cpu_s\":%.4f,\"cpu_percent\":%.2f}\n",
-              cfg.gripper_id.c_str(), static_cast<unsigned long long>(st.states_published),
-              static_cast<unsigned long long>(shared.sensing_states.load()),
-              static_cast<unsigned long long>(st.events_published),
-              static_cast<unsigned long long>(st.profiles_published),
-              static_cast<unsigned long long>(st.publish_errors),
-              static_cast<unsigned long long>(st.missed_periods), cfg.state_rate_hz, wall, cpu,
-              100.0 * cpu / wall);
+  std::printf(
+      "{\"phase\":\"END\",\"gripper_id\":\"%s\",\"states\":%llu,\"sensing_states\":%llu,"
+      "\"events\":%llu,\"profiles\":%llu,\"publish_errors\":%llu,\"missed_periods\":%llu,"
+      "\"rate_hz\":%.1f,\"wall_s\":%.3f,\"cpu_s\":%.4f,\"cpu_percent\":%.2f}\n",
+      cfg.gripper_id.c_str(), static_cast<unsigned long long>(st.states_published),
+      static_cast<unsigned long long>(shared.sensing_states.load()),
+      static_cast<unsigned long long>(st.events_published),
+      static_cast<unsigned long long>(st.profiles_published),
+      static_cast<unsigned long long>(st.publish_errors),
+      static_cast<unsigned long long>(st.missed_periods), cfg.state_rate_hz, wall, cpu,
+      100.0 * cpu / wall);
   std::fflush(stdout);
   return st.publish_errors == 0 ? 0 : 1;
 }

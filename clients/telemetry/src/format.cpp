@@ -8,23 +8,34 @@ namespace spg::telemetry_cli {
 
 const char* state_name(spg_dds_GripperStateKind k) {
   switch (k) {
-    case spg_dds_STATE_IDLE: return "STATE_IDLE";
-    case spg_dds_STATE_SENSING: return "STATE_SENSING";
-    case spg_dds_STATE_GRASPING: return "STATE_GRASPING";
-    case spg_dds_STATE_HOLDING: return "STATE_HOLDING";
-    case spg_dds_STATE_VENTING: return "STATE_VENTING";
-    case spg_dds_STATE_FAULT: return "STATE_FAULT";
+    case spg_dds_STATE_IDLE:
+      return "STATE_IDLE";
+    case spg_dds_STATE_SENSING:
+      return "STATE_SENSING";
+    case spg_dds_STATE_GRASPING:
+      return "STATE_GRASPING";
+    case spg_dds_STATE_HOLDING:
+      return "STATE_HOLDING";
+    case spg_dds_STATE_VENTING:
+      return "STATE_VENTING";
+    case spg_dds_STATE_FAULT:
+      return "STATE_FAULT";
   }
   return "UNKNOWN";
 }
 
 const char* event_name(spg_dds_OperationEventKind k) {
   switch (k) {
-    case spg_dds_EVENT_STARTED: return "EVENT_STARTED";
-    case spg_dds_EVENT_PROGRESS: return "EVENT_PROGRESS";
-    case spg_dds_EVENT_COMPLETED: return "EVENT_COMPLETED";
-    case spg_dds_EVENT_FAILED: return "EVENT_FAILED";
-    case spg_dds_EVENT_CANCELLED: return "EVENT_CANCELLED";
+    case spg_dds_EVENT_STARTED:
+      return "EVENT_STARTED";
+    case spg_dds_EVENT_PROGRESS:
+      return "EVENT_PROGRESS";
+    case spg_dds_EVENT_COMPLETED:
+      return "EVENT_COMPLETED";
+    case spg_dds_EVENT_FAILED:
+      return "EVENT_FAILED";
+    case spg_dds_EVENT_CANCELLED:
+      return "EVENT_CANCELLED";
   }
   return "UNKNOWN";
 }
@@ -102,16 +113,15 @@ std::string format_state(const spg_dds_GripperState& s, bool json) {
         .done();
   }
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "state %s #%llu %s op=%s P=%.2f/%.2f kPa defl L=%s%.3f R=%s%.3f mm F=%.3f N "
-                "fault=%d%s%s",
-                s.gripper_id, static_cast<unsigned long long>(s.sequence_number),
-                state_name(s.state) + 6, s.operation_id[0] != '\0' ? s.operation_id : "-",
-                s.commanded_pressure_kpa, s.measured_pressure_kpa,
-                s.left_deflection_valid ? "" : "(invalid)", s.left_deflection_mm,
-                s.right_deflection_valid ? "" : "(invalid)", s.right_deflection_mm,
-                s.estimated_force_n, s.fault_code, s.fault_text[0] != '\0' ? " " : "",
-                s.fault_text);
+  std::snprintf(
+      buf, sizeof buf,
+      "state %s #%llu %s op=%s P=%.2f/%.2f kPa defl L=%s%.3f R=%s%.3f mm F=%.3f N "
+      "fault=%d%s%s",
+      s.gripper_id, static_cast<unsigned long long>(s.sequence_number), state_name(s.state) + 6,
+      s.operation_id[0] != '\0' ? s.operation_id : "-", s.commanded_pressure_kpa,
+      s.measured_pressure_kpa, s.left_deflection_valid ? "" : "(invalid)", s.left_deflection_mm,
+      s.right_deflection_valid ? "" : "(invalid)", s.right_deflection_mm, s.estimated_force_n,
+      s.fault_code, s.fault_text[0] != '\0' ? " " : "", s.fault_text);
   return buf;
 }
 

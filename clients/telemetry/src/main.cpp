@@ -1,6 +1,5 @@
 // spg-telemetry: watch spgd's DDS telemetry (state, stiffness profiles, operation events).
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 
 #include "subscriber.hpp"

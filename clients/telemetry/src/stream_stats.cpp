@@ -78,9 +78,8 @@ std::string StreamStats::summary(bool json) const {
     mean = sum / static_cast<double>(sorted.size());
   }
   const double span_s = std::chrono::duration<double>(last_ - first_).count();
-  const double rate = received_ >= 2 && span_s > 0.0
-                          ? static_cast<double>(received_ - 1) / span_s
-                          : std::numeric_limits<double>::quiet_NaN();
+  const double rate = received_ >= 2 && span_s > 0.0 ? static_cast<double>(received_ - 1) / span_s
+                                                     : std::numeric_limits<double>::quiet_NaN();
   const double us = 1e-3;
   const double mn = sorted.empty() ? mean : sorted.front();
   const double mx = sorted.empty() ? mean : sorted.back();

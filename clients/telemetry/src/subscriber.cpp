@@ -193,8 +193,7 @@ int run_subscriber(const Options& o) {
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) {
       break;
     }
-    if (o.idle_s > 0 && total > 0 &&
-        now - last_sample >= std::chrono::duration<double>(o.idle_s)) {
+    if (o.idle_s > 0 && total > 0 && now - last_sample >= std::chrono::duration<double>(o.idle_s)) {
       break;
     }
     dds_attach_t xs[8];

@@ -11,11 +11,11 @@ struct Options {
   std::string gripper_id;                    ///< empty: every gripper
   bool json = false;
   bool stats = false;
-  bool quiet = false;        ///< no sample lines (with --stats: the summary only)
-  uint64_t count = 0;        ///< stop after this many samples in total; 0: no limit
-  double duration_s = 0.0;   ///< stop after this long; 0: until SIGINT/SIGTERM
-  double idle_s = 0.0;       ///< stop after this long without a sample (once one came); 0: never
-  std::string config_path;   ///< Cyclone DDS XML; empty: Cyclone's default (CYCLONEDDS_URI)
+  bool quiet = false;       ///< no sample lines (with --stats: the summary only)
+  uint64_t count = 0;       ///< stop after this many samples in total; 0: no limit
+  double duration_s = 0.0;  ///< stop after this long; 0: until SIGINT/SIGTERM
+  double idle_s = 0.0;      ///< stop after this long without a sample (once one came); 0: never
+  std::string config_path;  ///< Cyclone DDS XML; empty: Cyclone's default (CYCLONEDDS_URI)
   uint32_t domain_id = 0;
 };
 

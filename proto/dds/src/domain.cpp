@@ -60,8 +60,10 @@ bool open_participant(uint32_t domain_id, const std::string& config_path, DdsPar
       if (dom > 0) {
         out->domain = DdsEntity(dom);
       } else if (dom != DDS_RETCODE_PRECONDITION_NOT_MET) {  // NOT_MET: open already, reuse it
-        *error = dds_error(("DDS domain " + std::to_string(domain_id) + " with config '" +
-                            config_path + "'").c_str(), dom);
+        *error = dds_error(
+            ("DDS domain " + std::to_string(domain_id) + " with config '" + config_path + "'")
+                .c_str(),
+            dom);
         return false;
       }
     }

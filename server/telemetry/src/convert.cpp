@@ -14,23 +14,34 @@ namespace {
 
 spg_dds_GripperStateKind to_dds(GripperStateKind k) noexcept {
   switch (k) {
-    case GripperStateKind::kIdle: return spg_dds_STATE_IDLE;
-    case GripperStateKind::kSensing: return spg_dds_STATE_SENSING;
-    case GripperStateKind::kGrasping: return spg_dds_STATE_GRASPING;
-    case GripperStateKind::kHolding: return spg_dds_STATE_HOLDING;
-    case GripperStateKind::kVenting: return spg_dds_STATE_VENTING;
-    case GripperStateKind::kFault: return spg_dds_STATE_FAULT;
+    case GripperStateKind::kIdle:
+      return spg_dds_STATE_IDLE;
+    case GripperStateKind::kSensing:
+      return spg_dds_STATE_SENSING;
+    case GripperStateKind::kGrasping:
+      return spg_dds_STATE_GRASPING;
+    case GripperStateKind::kHolding:
+      return spg_dds_STATE_HOLDING;
+    case GripperStateKind::kVenting:
+      return spg_dds_STATE_VENTING;
+    case GripperStateKind::kFault:
+      return spg_dds_STATE_FAULT;
   }
   return spg_dds_STATE_FAULT;
 }
 
 spg_dds_OperationEventKind to_dds(EventKind k) noexcept {
   switch (k) {
-    case EventKind::kStarted: return spg_dds_EVENT_STARTED;
-    case EventKind::kProgress: return spg_dds_EVENT_PROGRESS;
-    case EventKind::kCompleted: return spg_dds_EVENT_COMPLETED;
-    case EventKind::kFailed: return spg_dds_EVENT_FAILED;
-    case EventKind::kCancelled: return spg_dds_EVENT_CANCELLED;
+    case EventKind::kStarted:
+      return spg_dds_EVENT_STARTED;
+    case EventKind::kProgress:
+      return spg_dds_EVENT_PROGRESS;
+    case EventKind::kCompleted:
+      return spg_dds_EVENT_COMPLETED;
+    case EventKind::kFailed:
+      return spg_dds_EVENT_FAILED;
+    case EventKind::kCancelled:
+      return spg_dds_EVENT_CANCELLED;
   }
   return spg_dds_EVENT_FAILED;
 }

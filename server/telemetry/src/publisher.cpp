@@ -11,10 +11,10 @@
 
 namespace spg::telemetry {
 
+using dds::dds_error;
 using dds::DdsEntity;
 using dds::DdsParticipant;
 using dds::DdsQos;
-using dds::dds_error;
 using dds::durable_qos;
 using dds::kEventTopic;
 using dds::kProfileTopic;
@@ -153,8 +153,8 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
     }
     const dds_entity_t pp = impl->dds.participant.get();
     const auto depth = static_cast<int32_t>(config.event_history);
-    if (!make_writer(pp, &spg_dds_GripperState_desc, kStateTopic, state_qos(1),
-                     &impl->state_topic, &impl->state_writer, &err) ||
+    if (!make_writer(pp, &spg_dds_GripperState_desc, kStateTopic, state_qos(1), &impl->state_topic,
+                     &impl->state_writer, &err) ||
         !make_writer(pp, &spg_dds_OperationEvent_desc, kEventTopic, durable_qos(depth),
                      &impl->event_topic, &impl->event_writer, &err) ||
         !make_writer(pp, &spg_dds_StiffnessProfile_desc, kProfileTopic, durable_qos(1),
@@ -214,8 +214,7 @@ bool Publisher::publish_event(const OperationEvent& event) {
   return true;
 }
 
-bool Publisher::publish_profile(const spg::StiffnessProfile& profile,
-                                const std::string& profile_id,
+bool Publisher::publish_profile(const spg::StiffnessProfile& profile, const std::string& profile_id,
                                 const std::string& classification) {
   if (!impl_->config.enabled) {
     return true;
@@ -265,23 +264,34 @@ Stats Publisher::stats() const {
 
 const char* to_string(GripperStateKind kind) noexcept {
   switch (kind) {
-    case GripperStateKind::kIdle: return "IDLE";
-    case GripperStateKind::kSensing: return "SENSING";
-    case GripperStateKind::kGrasping: return "GRASPING";
-    case GripperStateKind::kHolding: return "HOLDING";
-    case GripperStateKind::kVenting: return "VENTING";
-    case GripperStateKind::kFault: return "FAULT";
+    case GripperStateKind::kIdle:
+      return "IDLE";
+    case GripperStateKind::kSensing:
+      return "SENSING";
+    case GripperStateKind::kGrasping:
+      return "GRASPING";
+    case GripperStateKind::kHolding:
+      return "HOLDING";
+    case GripperStateKind::kVenting:
+      return "VENTING";
+    case GripperStateKind::kFault:
+      return "FAULT";
   }
   return "UNKNOWN";
 }
 
 const char* to_string(EventKind kind) noexcept {
   switch (kind) {
-    case EventKind::kStarted: return "STARTED";
-    case EventKind::kProgress: return "PROGRESS";
-    case EventKind::kCompleted: return "COMPLETED";
-    case EventKind::kFailed: return "FAILED";
-    case EventKind::kCancelled: return "CANCELLED";
+    case EventKind::kStarted:
+      return "STARTED";
+    case EventKind::kProgress:
+      return "PROGRESS";
+    case EventKind::kCompleted:
+      return "COMPLETED";
+    case EventKind::kFailed:
+      return "FAILED";
+    case EventKind::kCancelled:
+      return "CANCELLED";
   }
   return "UNKNOWN";
 }

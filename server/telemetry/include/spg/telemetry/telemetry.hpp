@@ -24,7 +24,7 @@ struct StateSample {
   std::string clock = "realtime";  ///< "realtime" (CLOCK_REALTIME) or "monotonic" (same host only)
   uint64_t sequence = 0;           ///< ignored on input: the publisher assigns 1, 2, 3, ...
   GripperStateKind state = GripperStateKind::kIdle;
-  std::string operation_id;        ///< empty when no operation runs
+  std::string operation_id;  ///< empty when no operation runs
   double commanded_pressure_kpa = 0.0;
   double measured_pressure_kpa = 0.0;
   double left_deflection_mm = 0.0;
@@ -32,7 +32,7 @@ struct StateSample {
   double right_deflection_mm = 0.0;
   bool right_deflection_valid = false;
   double estimated_force_n = std::numeric_limits<double>::quiet_NaN();
-  int32_t fault_code = 0;          ///< 0: no fault
+  int32_t fault_code = 0;  ///< 0: no fault
   std::string fault_text;
 };
 
@@ -46,8 +46,8 @@ struct OperationEvent {
   std::string client;          ///< who asked (gRPC peer or client id)
   uint32_t step = 0;           ///< progress: step k of n; 0 of 0 when not applicable
   uint32_t step_count = 0;
-  std::string reason;          ///< failed/cancelled: the stable reason and/or text
-  int64_t timestamp_ns = 0;    ///< 0: stamped at publish time (CLOCK_REALTIME)
+  std::string reason;        ///< failed/cancelled: the stable reason and/or text
+  int64_t timestamp_ns = 0;  ///< 0: stamped at publish time (CLOCK_REALTIME)
 };
 
 struct TelemetryConfig {
@@ -63,17 +63,17 @@ struct TelemetryConfig {
 /// Counters since create(). Matched counts are the subscribers currently discovered.
 struct Stats {
   bool enabled = false;
-  bool running = false;               ///< state thread active
+  bool running = false;  ///< state thread active
   uint64_t states_published = 0;
   uint64_t events_published = 0;
   uint64_t profiles_published = 0;
-  uint64_t publish_errors = 0;        ///< failed DDS writes (all topics)
-  uint64_t state_source_errors = 0;   ///< state source threw; that period was skipped
-  uint64_t missed_periods = 0;        ///< periods skipped because the thread ran late
+  uint64_t publish_errors = 0;       ///< failed DDS writes (all topics)
+  uint64_t state_source_errors = 0;  ///< state source threw; that period was skipped
+  uint64_t missed_periods = 0;       ///< periods skipped because the thread ran late
   uint32_t state_subscribers = 0;
   uint32_t event_subscribers = 0;
   uint32_t profile_subscribers = 0;
-  std::string last_error;             ///< empty if none
+  std::string last_error;  ///< empty if none
 };
 
 class Publisher {
