@@ -1,0 +1,39 @@
+#pragma once
+// spgd assembled: storage, driver, controller, gRPC server (with health and reflection) and the
+// DDS telemetry. Used by main() and by the in-process tests.
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "spg/server/config.hpp"
+
+namespace spg::server {
+
+class Daemon {
+ public:
+  /// Opens the storage (seeding it on first start), builds, configures and activates the driver,
+  /// starts telemetry (failures are logged, not fatal) and the gRPC server. Throws spg::Error
+  /// (InvalidArgument for driver parameters, Unavailable for storage/driver/listen failures).
+  explicit Daemon(DaemonConfig config);
+  ~Daemon();  ///< shuts down if still running
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  /// The bound address, e.g. "127.0.0.1:43211".
+  const std::string& address() const noexcept;
+  int port() const noexcept;
+
+  /// Stops accepting calls, cancels running ones after `grace`, vents, deactivates the driver.
+  /// Idempotent.
+  void shutdown(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes text to path atomically (temporary file + rename). Throws spg::Unavailable.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace spg::server

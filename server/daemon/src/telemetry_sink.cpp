@@ -1,0 +1,72 @@
+#include "telemetry_sink.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace spg::server {
+
+void TelemetrySink::operation(OpEvent kind, const std::string& operation_id,
+                              const std::string& name, const std::string& peer,
+                              std::uint32_t step, std::uint32_t step_count,
+                              const std::string& reason) noexcept {
+  try {
+    telemetry::OperationEvent e;
+    switch (kind) {
+      case OpEvent::kStarted: e.kind = telemetry::EventKind::kStarted; break;
+      case OpEvent::kProgress: e.kind = telemetry::EventKind::kProgress; break;
+      case OpEvent::kCompleted: e.kind = telemetry::EventKind::kCompleted; break;
+      case OpEvent::kFailed: e.kind = telemetry::EventKind::kFailed; break;
+      case OpEvent::kCancelled: e.kind = telemetry::EventKind::kCancelled; break;
+    }
+    e.operation_id = operation_id;
+    e.operation_kind = name;
+    e.client = peer;
+    e.step = step;
+    e.step_count = step_count;
+    e.reason = reason;
+    if (!pub_.publish_event(e)) spdlog::warn("telemetry: event not published: {}", pub_.stats().last_error);
+  } catch (const std::exception& ex) {
+    spdlog::warn("telemetry: event failed: {}", ex.what());
+  } catch (...) {
+  }
+}
+
+void TelemetrySink::profile(const StiffnessProfile& profile, const std::string& profile_id,
+                            const std::string& label) noexcept {
+  try {
+    if (!pub_.publish_profile(profile, profile_id, label))
+      spdlog::warn("telemetry: profile {} not published: {}", profile_id, pub_.stats().last_error);
+  } catch (const std::exception& ex) {
+    spdlog::warn("telemetry: profile failed: {}", ex.what());
+  } catch (...) {
+  }
+}
+
+telemetry::StateSample state_sample(const Controller& controller) noexcept {
+  telemetry::StateSample s;
+  try {
+    const v1::GripperState st = controller.state();
+    switch (st.kind()) {
+      case v1::GRIPPER_STATE_KIND_BUSY:
+        s.state = st.operation() == "Grasp" ? telemetry::GripperStateKind::kGrasping
+                                            : telemetry::GripperStateKind::kSensing;
+        break;
+      case v1::GRIPPER_STATE_KIND_HOLDING: s.state = telemetry::GripperStateKind::kHolding; break;
+      case v1::GRIPPER_STATE_KIND_FAULT: s.state = telemetry::GripperStateKind::kFault; break;
+      default: s.state = telemetry::GripperStateKind::kIdle; break;
+    }
+    s.operation_id = st.operation_id();
+    s.commanded_pressure_kpa = st.commanded_pressure_kpa();
+    s.measured_pressure_kpa = st.pressure_kpa();
+    if (st.kind() == v1::GRIPPER_STATE_KIND_FAULT) {
+      s.fault_code = 1;
+      s.fault_text = st.last_error();
+    }
+  } catch (...) {
+    s.state = telemetry::GripperStateKind::kFault;
+    s.fault_code = 1;
+    s.fault_text = "state unavailable";
+  }
+  return s;
+}
+
+}  // namespace spg::server
