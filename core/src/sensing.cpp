@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kZ95 = 1.959963984540054;  // two-sided 95 % normal quantile
 
-std::string num(double v) { return detail::format_number(v); }
+std::string num(double v) { return detail::format_brief(v); }
 
 struct SideForce {
   double force_n = kNaN;

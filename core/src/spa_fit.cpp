@@ -12,7 +12,7 @@
 namespace spg {
 namespace {
 
-std::string num(double v) { return detail::format_number(v); }
+std::string num(double v) { return detail::format_brief(v); }
 
 struct LineFit {
   double a = 0.0, b = 0.0, sse = 0.0;

@@ -11,7 +11,7 @@
 namespace spg {
 namespace {
 
-std::string num(double v) { return detail::format_number(v); }
+std::string num(double v) { return detail::format_brief(v); }
 
 void require_finite(double v, const char* what) {
   if (!std::isfinite(v)) {
@@ -189,9 +189,9 @@ std::string SpaModel::to_text() const {
   std::ostringstream out;
   out << kMagic << "\n" << "name: " << name << "\n" << kHeader << "\n";
   for (const auto& l : lines_) {
-    out << num(l.pressure_kpa) << ',' << num(l.slope_n_per_mm) << ',' << num(l.intercept_n) << ','
-        << num(l.slope_ci95_n_per_mm) << ',' << num(l.intercept_ci95_n) << ',' << num(l.rmse_n)
-        << ',' << l.points_used << ',' << num(l.mean_deflection_mm) << "\n";
+    out << detail::format_number(l.pressure_kpa) << ',' << detail::format_number(l.slope_n_per_mm) << ',' << detail::format_number(l.intercept_n) << ','
+        << detail::format_number(l.slope_ci95_n_per_mm) << ',' << detail::format_number(l.intercept_ci95_n) << ',' << detail::format_number(l.rmse_n)
+        << ',' << l.points_used << ',' << detail::format_number(l.mean_deflection_mm) << "\n";
   }
   return out.str();
 }

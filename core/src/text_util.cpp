@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
 
 #include "spg/core/error.hpp"
@@ -69,6 +70,12 @@ std::string format_number(double value) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof(buf), value);
   return std::string(buf, res.ptr);
+}
+
+std::string format_brief(double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.6g", value);
+  return buf;
 }
 
 }  // namespace spg::detail

@@ -19,5 +19,7 @@ std::vector<std::string> split_fields(const std::string& line);
 double parse_number(const std::string& field, int line_number, const std::string& what);
 /// Shortest text that parses back to exactly the same double.
 std::string format_number(double value);
+/// Human text for messages: 6 significant digits.
+std::string format_brief(double value);
 
 }  // namespace spg::detail

@@ -32,8 +32,16 @@ class GraspPlanner {
   GraspPrediction for_force(double force_n) const;
   GraspPrediction for_deformation(double deformation_mm) const;
 
+  /// Number of knot values raised by the running maximum that makes measured data monotone
+  /// (0 when the profile already increased with pressure; docs/planning.md).
+  int monotone_adjustments() const noexcept { return adjustments_; }
+  /// The knots (pressure, deformation, force) after the monotone fix, for display.
+  std::vector<GraspPrediction> knots() const;
+
  private:
   std::vector<double> p_, d_, f_;
+  std::vector<double> md_, mf_;  ///< Fritsch-Carlson tangents (per kPa)
+  int adjustments_ = 0;
 };
 
 enum class TargetKind { kForce, kDeformation };
