@@ -113,7 +113,9 @@ SweepResult sweep_body(Driver& driver, const vision::StereoPipeline& pipeline,
     out.input.object_width_mm = out.gaps.object_width_mm;
   } else {
     throw FailedPrecondition("GAP_UNKNOWN",
-                             "the rest frame shows no object edges and no object width is known");
+                             "the rest frame shows no object edges (" + out.rest.object_reason +
+                                 ": " + out.rest.object_detail +
+                                 ") and no object width is known");
   }
   for (int i = 0; i < steps; ++i) {
     const double p = plan.pressures_kpa[i];

@@ -6,7 +6,7 @@
 namespace spg::drivers {
 
 std::vector<std::string> MockConfig::keys() {
-  return {"time_scale", "seed", "min_pressure_kpa", "max_pressure_kpa",
+  return {"time_scale", "clock", "seed", "min_pressure_kpa", "max_pressure_kpa",
           "pressure_resolution_kpa", "pressure_tau_s", "pressure_noise_kpa", "model_file",
           "left_force_scale", "left_force_offset_n", "right_force_scale", "right_force_offset_n",
           "object", "object_width_mm", "gap_mm", "spring_stiffness_n_per_mm",
@@ -22,6 +22,9 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   MockConfig c;
   constexpr double kBig = 1e9;
   c.time_scale = p.get_double("time_scale", c.time_scale, 1e-3, 1e4);
+  c.clock = p.get_choice("clock", "scaled", {"scaled", "stepped"}) == "scaled"
+                ? MockClockMode::kScaled
+                : MockClockMode::kStepped;
   c.seed = static_cast<unsigned>(p.get_int("seed", c.seed, 0, 4294967295L));
   c.min_pressure_kpa = p.get_double("min_pressure_kpa", c.min_pressure_kpa, -100.0, 200.0);
   c.max_pressure_kpa = p.get_double("max_pressure_kpa", c.max_pressure_kpa, -100.0, 200.0);

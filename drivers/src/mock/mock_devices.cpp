@@ -65,7 +65,7 @@ Status MockDriver::do_rig_move_to_mm(double target) {
     const double start = std::isfinite(s.rig_pos) ? s.rig_pos : 0.0;
     double end = target;
     const double lo = std::min(start, target), hi = std::max(start, target);
-    if (std::isfinite(s.rig_stall) && target != start && s.rig_stall >= lo &&
+    if (std::isfinite(s.rig_stall) && target != start && target != s.rig_stall && s.rig_stall >= lo &&
         s.rig_stall <= hi) {
       end = s.rig_stall;
       result = Status::failure("RIG_STALLED", "rig stage stalled at " +

@@ -54,6 +54,9 @@ int64_t MockDriver::now_ns() const {
 
 void MockDriver::sleep_for_s(double seconds) const {
   if (seconds > 0.0) {
+    if (impl_->cfg.clock == MockClockMode::kStepped) {
+      impl_->stepped_ns += static_cast<int64_t>(seconds * 1e9);
+    }
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds / impl_->cfg.time_scale));
   }
 }

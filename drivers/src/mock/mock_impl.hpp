@@ -1,5 +1,6 @@
 #pragma once
 // Private state of MockDriver, shared by its translation units.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -34,7 +35,9 @@ struct MockDriver::Impl {
   double sim_s = 0.0;        ///< time the regulator state refers to
   double commanded = 0.0;
   double pressure = 0.0;     ///< true
-  bool reached = false;      ///< pressure came within 0.2 kPa of the command
+  /// The regulator valve closes within this of the command; a leak then lets the pressure sag.
+  static constexpr double kValveCloseKpa = 0.5;
+  bool reached = false;      ///< pressure came within kValveCloseKpa of the command
   double reached_s = 0.0;
   bool camera_lost = false;
   bool stuck = false;
@@ -47,7 +50,9 @@ struct MockDriver::Impl {
   double rig_pos = kNaN;
   uint64_t frame_seed = 0;
 
+  std::atomic<int64_t> stepped_ns{0};  ///< simulated time of the stepped clock
   double sim_now() const {
+    if (cfg.clock == MockClockMode::kStepped) return static_cast<double>(stepped_ns.load()) * 1e-9;
     return std::chrono::duration<double>(MockClock::now() - t0).count() * cfg.time_scale;
   }
   double rest_distance() const {
@@ -69,7 +74,7 @@ struct MockDriver::Impl {
       const double t = sim_s + dt * (i + 1);
       const double target = leak_target(t);
       pressure = target + (pressure - target) * std::exp(-dt / tau);
-      if (!reached && std::abs(pressure - commanded) <= 0.2) {
+      if (!reached && std::abs(pressure - commanded) <= kValveCloseKpa) {
         reached = true;
         reached_s = t;
       }

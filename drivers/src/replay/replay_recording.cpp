@@ -95,7 +95,15 @@ std::vector<ReplayStep> parse_replay_csv(const std::string& text) {
     for (int i = 0; i < 8; ++i) v[i] = cell(kTipColumns[i]);
     set_corr(step.observation.left_tip, v);
     set_corr(step.observation.right_tip, v + 4);
+    int empty_edges = 0;
     if (have_edges) {
+      for (const char* n : kEdgeColumns) {
+        const size_t i = col.at(n);
+        empty_edges += i >= cells.size() || cells[i].empty();
+      }
+      if (empty_edges != 0 && empty_edges != 8) bad(line_no, "edge columns partly empty");
+    }
+    if (have_edges && empty_edges == 0) {
       for (int i = 0; i < 8; ++i) v[i] = cell(kEdgeColumns[i]);
       set_corr(step.observation.left_edge, v);
       set_corr(step.observation.right_edge, v + 4);
@@ -117,8 +125,8 @@ std::string write_replay_csv(const std::vector<ReplayStep>& steps, const std::st
     std::string l;
     while (std::getline(c, l)) out << "# " << l << "\n";
   }
-  bool edges = !steps.empty();
-  for (const auto& s : steps) edges = edges && s.observation.has_edges;
+  bool edges = false;  // edge columns when any step has edges; empty cells where it has none
+  for (const auto& s : steps) edges = edges || s.observation.has_edges;
   out << "pressure_kpa";
   for (const char* n : kTipColumns) out << ',' << n;
   if (edges) {
@@ -132,9 +140,11 @@ std::string write_replay_csv(const std::vector<ReplayStep>& steps, const std::st
     out << s.pressure_kpa;
     put(s.observation.left_tip);
     put(s.observation.right_tip);
-    if (edges) {
+    if (edges && s.observation.has_edges) {
       put(s.observation.left_edge);
       put(s.observation.right_edge);
+    } else if (edges) {
+      out << ",,,,,,,,";
     }
     out << "\n";
   }

@@ -16,7 +16,11 @@
 // - A calibration rig on one side: a stage blocks that tip at an imposed deflection; a load cell
 //   reads max(0, F_S) with noise and resolution (the tip leaves the load cell when F_S < 0).
 // - Faults by configuration (fault_* keys) or at run time (inject()).
-// - Simulated time = real time since construction * time_scale; every call advances it.
+// - Simulated time. clock = scaled (default): real time since construction * time_scale; every call
+//   advances it, whoever sleeps (the daemon and the demo). clock = stepped: simulated time advances
+//   only by Driver::sleep_for_s (and rig travel), exactly by the requested amount, while the real
+//   sleep lasts seconds / time_scale: deterministic and immune to a loaded machine (the tests).
+//   The dynamics are the same code in both modes.
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,10 +34,12 @@ namespace spg::drivers {
 
 enum class MockObject { kNone, kThin, kSlim, kMedium, kThick, kSpring };
 enum class MockCamera { kNone, kObservations, kImages };
+enum class MockClockMode { kScaled, kStepped };
 
 /// Every field is a parameter key of the same name (docs/drivers.md lists them with defaults).
 struct MockConfig {
   double time_scale = 1.0;             ///< simulated seconds per real second
+  MockClockMode clock = MockClockMode::kScaled;
   unsigned seed = 1;
   // Regulator.
   double min_pressure_kpa = 0.0;
@@ -114,9 +120,9 @@ class MockDriver final : public Driver {
   Capabilities capabilities() const override;
   std::optional<vision::StereoCalibration> calibration() const override;
 
-  /// Simulated steady clock: steady_clock at construction + elapsed real time * time_scale.
+  /// Simulated steady clock: steady_clock at construction + simulated time (see clock).
   int64_t now_ns() const override;
-  /// Sleeps seconds / time_scale of real time (seconds in simulated time).
+  /// Sleeps seconds / time_scale of real time; seconds of simulated time pass.
   void sleep_for_s(double seconds) const override;
 
   // Test hooks (thread safe).

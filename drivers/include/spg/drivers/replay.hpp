@@ -4,7 +4,8 @@
 // Recording: either a CSV file (one row per pressure step; header naming at least
 //   pressure_kpa,left_cam1_u,left_cam1_v,left_cam2_u,left_cam2_v,
 //   right_cam1_u,right_cam1_v,right_cam2_u,right_cam2_v
-// in any order; optionally the eight object-edge columns left_edge_cam1_u ... right_edge_cam2_v;
+// in any order; optionally the eight object-edge columns left_edge_cam1_u ... right_edge_cam2_v
+// (all eight empty in a row: no edges at that step);
 // '#' lines are comments; other columns are ignored; pixels are in undistorted images), or a folder
 // of stereo images named <pressure>kpa.png (side-by-side pair, split in halves) or
 // <pressure>kpa_cam1.png + <pressure>kpa_cam2.png.
@@ -42,7 +43,7 @@ struct ReplayStep {
 
 /// Parses the CSV recording format. Throws InvalidArgument ("BAD_RECORDING") with the line number.
 std::vector<ReplayStep> parse_replay_csv(const std::string& text);
-/// Writes the CSV recording format (with edge columns when the observations have edges).
+/// Writes the CSV recording format (with edge columns when any observation has edges).
 std::string write_replay_csv(const std::vector<ReplayStep>& steps,
                              const std::string& comment = {});
 

@@ -33,7 +33,7 @@ struct SettleRule {
   int stuck_reads = 25;
   /// Once settled, reads below command - 2 tolerances for consecutive_reads reads, or after the
   /// hold check: PRESSURE_SAG.
-  double hold_check_s = 0.2;     ///< after the capture, the pressure is read again after this
+  double hold_check_s = 0.5;     ///< after the capture, the pressure is read again after this
 };
 
 struct SweepPlan {

@@ -1,0 +1,112 @@
+// Sensing the study's four tubes on the mock through run_sweep + spg::sense_stiffness recovers each
+// tube's compression-test force curve (the table the mock's object follows) and the gap.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+
+#include "spg/core/sensing.hpp"
+#include "spg/drivers/mock.hpp"
+#include "spg/drivers/sweep.hpp"
+#include "study_data.hpp"
+
+using namespace spg;
+using namespace spg::drivers;
+
+namespace {
+
+struct Case {
+  std::string name;
+  MockObject object;
+  double max_median_error;
+};
+
+class SenseTubes : public testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(SenseTubes, RecoversTheCompressionCurveAndGap) {
+  const Case& tc = GetParam();
+  // The sample's measured width and gap from the study (samples.csv).
+  double width = 0.0, gap = 0.0;
+  for (const auto& row : test::read_csv("samples.csv")) {
+    if (row.at("sample") == tc.name) {
+      width = std::stod(row.at("measured_od_mm"));
+      gap = std::stod(row.at("gap_mm"));
+    }
+  }
+  ASSERT_GT(width, 0.0);
+  std::vector<double> table_d, table_f;
+  for (const auto& row : test::read_csv("compression_tests.csv")) {
+    table_d.push_back(std::stod(row.at("delta_o_mm")));
+    table_f.push_back(std::stod(row.at(tc.name + "_n")));
+  }
+  table_d.insert(table_d.begin(), 0.0);
+  table_f.insert(table_f.begin(), 0.0);
+
+  MockConfig c;  // default noise: 0.1 kPa pressure, 0.1 px pixels
+  c.time_scale = 50.0;
+  c.clock = MockClockMode::kStepped;
+  c.object = tc.object;
+  c.object_width_mm = width;
+  c.gap_mm = gap;
+  c.seed = 7;
+  MockDriver d(c);
+  ASSERT_TRUE(d.configure().ok);
+  ASSERT_TRUE(d.activate().ok);
+  const vision::StereoPipeline pipeline(*d.calibration());
+  std::map<double, MockTruth> truth;
+  const SweepResult sweep = run_sweep(d, pipeline, SweepPlan{}, [] { return false; },
+                                      [&](const SweepProgress& p) {
+                                        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
+                                      });
+  const GripperModel model{default_srt_m3064_model(), default_srt_m3064_model()};
+  const StiffnessProfile profile = sense_stiffness(sweep.input, model);
+
+  std::cout << std::fixed << std::setprecision(3) << "  " << tc.name << ": width " << width
+            << " mm, gap true " << gap << " sensed " << profile.gap_mm << " (left "
+            << profile.left_gap_mm << ", right " << profile.right_gap_mm << ") mm, source "
+            << sweep.gap_source << "\n"
+            << "    P kPa | defl true  meas | defo mm | F sensed  F table | rel err | step\n";
+  std::vector<double> errors;
+  double covered_lo = 1e9, covered_hi = -1e9;
+  for (const auto& p : profile.curve) {
+    if (p.deformation_mm > 0.0) {
+      covered_lo = std::min(covered_lo, p.deformation_mm);
+      covered_hi = std::max(covered_hi, p.deformation_mm);
+    }
+  }
+  for (const ProfileStep& s : profile.steps) {
+    const MockTruth& t = truth[s.pressure_kpa];
+    const double f_table = test::interpolate(table_d, table_f, s.deformation_mm);
+    double rel = std::numeric_limits<double>::quiet_NaN();
+    if (s.accepted && s.deformation_mm >= 0.1 && std::isfinite(f_table)) {
+      rel = std::abs(s.force_n - f_table) / f_table;
+      errors.push_back(rel);
+    }
+    std::cout << "    " << std::setw(5) << s.pressure_kpa << " | " << std::setw(6)
+              << 0.5 * (t.left.deflection_mm + t.right.deflection_mm) << " " << std::setw(6)
+              << s.deflection_mm << " | " << std::setw(7) << s.deformation_mm << " | "
+              << std::setw(7) << s.force_n << " " << std::setw(7) << f_table << " | "
+              << std::setw(7) << rel << " | " << (s.accepted ? "ok" : s.reason) << "\n";
+  }
+  ASSERT_GE(errors.size(), 3u) << "too few covered steps to judge";
+  std::sort(errors.begin(), errors.end());
+  const double median = errors.size() % 2 ? errors[errors.size() / 2]
+                                          : 0.5 * (errors[errors.size() / 2 - 1] +
+                                                   errors[errors.size() / 2]);
+  std::cout << "    covered deformation " << covered_lo << ".." << covered_hi << " mm, "
+            << errors.size() << " steps compared, median relative force error "
+            << 100.0 * median << " % (limit " << 100.0 * tc.max_median_error << " %)\n";
+  EXPECT_LE(median, tc.max_median_error);
+  EXPECT_NEAR(profile.gap_mm, gap, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(StudyTubes, SenseTubes,
+                         testing::Values(Case{"thin", MockObject::kThin, 0.05},
+                                         Case{"slim", MockObject::kSlim, 0.05},
+                                         Case{"medium", MockObject::kMedium, 0.05},
+                                         Case{"thick", MockObject::kThick, 0.10}),
+                         [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
