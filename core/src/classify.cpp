@@ -1,0 +1,163 @@
+// Classification of a sensed force-deformation curve against templates (docs/classification.md).
+#include "spg/core/classify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "spg/core/error.hpp"
+#include "text_util.hpp"
+
+namespace spg {
+namespace {
+
+constexpr int kGridPoints = 101;          // samples of the common range
+constexpr double kMinOverlapMm = 0.2;     // less common range than this: no comparison
+
+struct Curve {
+  std::vector<double> x, y;
+};
+
+/// Strictly increasing x (points sharing a deformation are averaged).
+Curve make_curve(std::vector<std::pair<double, double>> pts) {
+  std::stable_sort(pts.begin(), pts.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  Curve c;
+  for (std::size_t i = 0; i < pts.size();) {
+    std::size_t j = i;
+    double sum = 0.0;
+    while (j < pts.size() && pts[j].first == pts[i].first) sum += pts[j++].second;
+    c.x.push_back(pts[i].first);
+    c.y.push_back(sum / static_cast<double>(j - i));
+    i = j;
+  }
+  return c;
+}
+
+double interp(const Curve& c, double x) {
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(c.x.begin(), c.x.end(), x) -
+                                           c.x.begin());
+  i = std::clamp<std::size_t>(i, 1, c.x.size() - 1) - 1;
+  const double t = (x - c.x[i]) / (c.x[i + 1] - c.x[i]);
+  return c.y[i] + t * (c.y[i + 1] - c.y[i]);
+}
+
+/// Normalised RMS force difference over the common range; infinity without enough overlap.
+double distance(const Curve& sensed, const Curve& tmpl) {
+  const double lo = std::max(sensed.x.front(), tmpl.x.front());
+  const double hi = std::min(sensed.x.back(), tmpl.x.back());
+  if (!(hi - lo >= kMinOverlapMm)) return std::numeric_limits<double>::infinity();
+  double diff2 = 0.0, ref2 = 0.0;
+  for (int i = 0; i < kGridPoints; ++i) {
+    const double x = lo + (hi - lo) * i / (kGridPoints - 1);
+    const double ft = interp(tmpl, x);
+    const double d = interp(sensed, x) - ft;
+    diff2 += d * d;
+    ref2 += ft * ft;
+  }
+  if (!(ref2 > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(diff2 / ref2);
+}
+
+}  // namespace
+
+Classification classify(const StiffnessProfile& profile,
+                        const std::vector<StiffnessTemplate>& templates) {
+  if (templates.empty()) throw InvalidArgument("NO_TEMPLATES", "no templates to classify against");
+  std::vector<std::pair<double, double>> sp;
+  for (const auto& c : profile.curve) {
+    if (!std::isfinite(c.deformation_mm) || !std::isfinite(c.force_n)) {
+      throw InvalidArgument("NON_FINITE", "the profile curve has a non-finite point");
+    }
+    sp.emplace_back(c.deformation_mm, c.force_n);
+  }
+  const Curve sensed = make_curve(sp);
+  if (sensed.x.size() < 2) {
+    throw FailedPrecondition("PROFILE_UNUSABLE",
+                             "the profile curve needs at least two distinct deformations");
+  }
+  std::set<std::string> labels;
+  Classification out;
+  for (const auto& t : templates) {
+    if (t.label.empty() || !labels.insert(t.label).second) {
+      throw InvalidArgument("BAD_TEMPLATE", "template labels must be non-empty and unique ('" +
+                                                t.label + "')");
+    }
+    std::vector<std::pair<double, double>> tp;
+    bool any_force = false;
+    for (const auto& p : t.points) {
+      if (!std::isfinite(p.deformation_mm) || !std::isfinite(p.force_n)) {
+        throw InvalidArgument("NON_FINITE", "template '" + t.label + "' has a non-finite point");
+      }
+      any_force = any_force || p.force_n != 0.0;
+      tp.emplace_back(p.deformation_mm, p.force_n);
+    }
+    const Curve tc = make_curve(tp);
+    if (tc.x.size() < 2 || !any_force) {
+      throw InvalidArgument("BAD_TEMPLATE", "template '" + t.label +
+                                                "' needs two distinct deformations and a force");
+    }
+    RankEntry e;
+    e.label = t.label;
+    e.distance = distance(sensed, tc);
+    e.score = std::isfinite(e.distance) ? 1.0 / (1.0 + e.distance) : 0.0;
+    out.ranking.push_back(e);
+  }
+  std::stable_sort(out.ranking.begin(), out.ranking.end(),
+                   [](const RankEntry& a, const RankEntry& b) { return a.score > b.score; });
+  const RankEntry& best = out.ranking.front();
+  if (best.score > 0.0) {
+    out.label = best.label;
+    out.score = best.score;
+    out.margin = out.ranking.size() > 1 ? best.score - out.ranking[1].score : best.score;
+  }
+  return out;
+}
+
+std::vector<StiffnessTemplate> parse_compression_csv(const std::string& text) {
+  const auto lines = detail::content_lines(text);
+  if (lines.empty()) throw InvalidArgument("EMPTY_TABLE", "the compression table is empty");
+  const auto header = detail::split_fields(lines[0].text);
+  const std::string where = "line " + std::to_string(lines[0].number) + ": ";
+  if (header.size() < 2 || header[0] != "delta_o_mm") {
+    throw InvalidArgument("BAD_HEADER", where + "header must be delta_o_mm,<label>_n,...");
+  }
+  std::vector<StiffnessTemplate> out;
+  for (std::size_t c = 1; c < header.size(); ++c) {
+    const std::string& h = header[c];
+    if (h.size() < 3 || h.compare(h.size() - 2, 2, "_n") != 0) {
+      throw InvalidArgument("BAD_HEADER", where + "column '" + h + "' must be <label>_n");
+    }
+    StiffnessTemplate t;
+    t.label = h.substr(0, h.size() - 2);
+    out.push_back(t);
+  }
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = detail::split_fields(lines[i].text);
+    const int n = lines[i].number;
+    if (f.size() != header.size()) {
+      throw InvalidArgument("PARSE_ERROR", "line " + std::to_string(n) + ": expected " +
+                                               std::to_string(header.size()) + " fields, got " +
+                                               std::to_string(f.size()));
+    }
+    const double d = detail::parse_number(f[0], n, "delta_o_mm");
+    if (d < 0.0) {
+      throw InvalidArgument("NEGATIVE_DEFORMATION",
+                            "line " + std::to_string(n) + ": delta_o_mm is negative");
+    }
+    if (!out[0].points.empty() && !(d > out[0].points.back().deformation_mm)) {
+      throw InvalidArgument("UNSORTED", "line " + std::to_string(n) +
+                                            ": delta_o_mm must increase from row to row");
+    }
+    for (std::size_t c = 1; c < f.size(); ++c) {
+      out[c - 1].points.push_back({d, detail::parse_number(f[c], n, header[c])});
+    }
+  }
+  if (out[0].points.size() < 2) {
+    throw InvalidArgument("EMPTY_TABLE", "the compression table needs at least two rows");
+  }
+  return out;
+}
+
+}  // namespace spg

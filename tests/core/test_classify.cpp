@@ -1,0 +1,111 @@
+// Classification of the study's sweeps against its compression tests, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "spg/core/classify.hpp"
+#include "spg/core/error.hpp"
+#include "sweeps.hpp"
+#include "test_data.hpp"
+
+namespace spg {
+
+TEST(Classify, ParsesTheCompressionTests) {
+  const auto t = parse_compression_csv(test::read_data("compression_tests.csv"));
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].label, "thin");
+  EXPECT_EQ(t[3].label, "thick");
+  ASSERT_EQ(t[0].points.size(), 60u);  // 0.1 .. 6.0 mm
+  EXPECT_EQ(t[0].points.front().deformation_mm, 0.1);
+  EXPECT_EQ(t[0].points.front().force_n, 0.007);
+  EXPECT_EQ(t[3].points[1].force_n, 0.157);
+  EXPECT_EQ(t[2].points.back().deformation_mm, 6.0);
+}
+
+TEST(Classify, EachPublishedSweepRanksItsOwnSampleFirst) {
+  const auto templates = parse_compression_csv(test::read_data("compression_tests.csv"));
+  for (const SpaModel& m : {test::published_model(), default_srt_m3064_model()}) {
+    std::printf("model: %s\n", m.name().c_str());
+    for (const auto& name : test::sample_names()) {
+      const StiffnessProfile p = sense_stiffness(test::published_sweep(name), {m, m});
+      const Classification c = classify(p, templates);
+      std::printf("  %-6s -> %-6s margin %.3f |", name.c_str(), c.label.c_str(), c.margin);
+      for (const auto& e : c.ranking) {
+        std::printf(" %s %.3f (d %.3f)", e.label.c_str(), e.score, e.distance);
+      }
+      std::printf("\n");
+      EXPECT_EQ(c.label, name) << m.name();
+      ASSERT_EQ(c.ranking.size(), 4u);
+      EXPECT_EQ(c.ranking[0].label, name);
+      EXPECT_GT(c.margin, 0.1);
+      EXPECT_NEAR(c.margin, c.ranking[0].score - c.ranking[1].score, 1e-12);
+      for (const auto& e : c.ranking) {
+        EXPECT_GE(e.score, 0.0);
+        EXPECT_LE(e.score, 1.0);
+      }
+    }
+  }
+}
+
+TEST(Classify, DistanceIsTheNormalisedRmsForceDifference) {
+  // Sensed: F = 0.2 d on 0..2 mm. Templates: the same line (distance 0), 0.3 d (distance
+  // RMS(0.1 d)/RMS(0.3 d) = 1/3 on any common range), and one that starts beyond the profile.
+  StiffnessProfile p;
+  for (double d : {0.0, 1.0, 2.0}) p.curve.push_back({kNaN, d, 0.2 * d, kNaN, kNaN, kNaN});
+  std::vector<StiffnessTemplate> t = {{"same", {{0.1, 0.02}, {3.0, 0.6}}},
+                                      {"stiffer", {{0.1, 0.03}, {3.0, 0.9}}},
+                                      {"far", {{5.0, 1.0}, {6.0, 1.2}}}};
+  const Classification c = classify(p, t);
+  EXPECT_EQ(c.label, "same");
+  EXPECT_NEAR(c.ranking[0].distance, 0.0, 1e-12);
+  EXPECT_NEAR(c.ranking[0].score, 1.0, 1e-12);
+  EXPECT_EQ(c.ranking[1].label, "stiffer");
+  EXPECT_NEAR(c.ranking[1].distance, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(c.ranking[1].score, 0.75, 1e-12);
+  EXPECT_NEAR(c.margin, 0.25, 1e-12);
+  EXPECT_EQ(c.ranking[2].label, "far");
+  EXPECT_EQ(c.ranking[2].score, 0.0);
+  EXPECT_TRUE(std::isinf(c.ranking[2].distance));
+  // Only the non-overlapping template: no label.
+  const Classification none = classify(p, {t[2]});
+  EXPECT_EQ(none.label, "");
+  EXPECT_EQ(none.score, 0.0);
+}
+
+TEST(Classify, BadInputHasStableReasons) {
+  auto reason = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.reason() + ": " + e.what();
+    }
+    return std::string("<no throw>");
+  };
+  StiffnessProfile p;
+  p.curve.push_back({});
+  p.curve.push_back({kNaN, 1.0, 0.2, kNaN, kNaN, kNaN});
+  const std::vector<StiffnessTemplate> good = {{"a", {{0.1, 0.02}, {3.0, 0.6}}}};
+  EXPECT_EQ(reason([&] { classify(p, {}); }).rfind("NO_TEMPLATES", 0), 0u);
+  EXPECT_EQ(reason([&] { classify(StiffnessProfile{}, good); }).rfind("PROFILE_UNUSABLE", 0), 0u);
+  EXPECT_EQ(reason([&] { classify(p, {good[0], good[0]}); }).rfind("BAD_TEMPLATE", 0), 0u);
+  EXPECT_EQ(reason([&] { classify(p, {{"z", {{0.1, 0.0}, {1, 0.0}}}}); }).rfind("BAD_TEMPLATE", 0),
+            0u);
+  EXPECT_EQ(reason([&] { classify(p, {{"n", {{0.1, NAN}, {1, 0.1}}}}); }).rfind("NON_FINITE", 0),
+            0u);
+  EXPECT_EQ(reason([] { parse_compression_csv(""); }).rfind("EMPTY_TABLE", 0), 0u);
+  EXPECT_EQ(reason([] { parse_compression_csv("x,a_n\n0.1,1\n"); }).rfind("BAD_HEADER", 0), 0u);
+  EXPECT_EQ(reason([] { parse_compression_csv("delta_o_mm,a\n0.1,1\n"); }).rfind("BAD_HEADER", 0),
+            0u);
+  const std::string r = reason([] { parse_compression_csv("delta_o_mm,a_n\n0.1,1\n0.2,q\n"); });
+  EXPECT_EQ(r.rfind("PARSE_ERROR", 0), 0u);
+  EXPECT_NE(r.find("line 3"), std::string::npos) << r;
+  EXPECT_EQ(reason([] { parse_compression_csv("delta_o_mm,a_n\n0.2,1\n0.1,2\n"); })
+                .rfind("UNSORTED", 0),
+            0u);
+  EXPECT_EQ(reason([] { parse_compression_csv("delta_o_mm,a_n\n0.1,nan\n0.2,2\n"); })
+                .rfind("NON_FINITE", 0),
+            0u);
+}
+
+}  // namespace spg
