@@ -37,7 +37,9 @@ PingFigures parse_ddsperf(const std::string& path) {
       continue;
     }
     const double cnt = std::atof(l.c_str() + c + 5);
-    if (cnt <= 0) continue;
+    if (cnt <= 0) {
+      continue;
+    }
     weighted += std::atof(l.c_str() + m + 6) * cnt;
     f.count += cnt;
     p50.push_back(std::atof(l.c_str() + h + 5));
@@ -110,10 +112,14 @@ int main(int argc, char** argv) {
   c.check(se.exited && se.code == 0, "subscriber ran: " + describe(se));
   std::string stats, end;
   for (const auto& l : read_lines(sub_out)) {
-    if (json_str(l, "topic") == "stats") stats = l;
+    if (json_str(l, "topic") == "stats") {
+      stats = l;
+    }
   }
   for (const auto& l : read_lines(pub_out)) {
-    if (json_str(l, "phase") == "END") end = l;
+    if (json_str(l, "phase") == "END") {
+      end = l;
+    }
   }
   const double p50 = json_num(stats, "p50"), p99 = json_num(stats, "p99"),
                mean = json_num(stats, "mean");

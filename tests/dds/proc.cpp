@@ -31,9 +31,13 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& dds_config,
     env.push_back("CYCLONEDDS_URI=file://" + dds_config);
   }
   std::vector<char*> cargv, cenv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+  for (const auto& a : argv) {
+    cargv.push_back(const_cast<char*>(a.c_str()));
+  }
   cargv.push_back(nullptr);
-  for (const auto& e : env) cenv.push_back(const_cast<char*>(e.c_str()));
+  for (const auto& e : env) {
+    cenv.push_back(const_cast<char*>(e.c_str()));
+  }
   cenv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -106,7 +110,7 @@ std::string make_config(const std::string& template_path, const std::string& tag
     return {};
   }
   xml.insert(at + anchor.size(), "<Tag>" + tag + "</Tag>");
-  const std::string path = dir + "/cyclonedds-" + tag + ".xml";
+  std::string path = dir + "/cyclonedds-" + tag + ".xml";
   write_text(path, xml);
   return path;
 }
@@ -177,9 +181,15 @@ int Checker::result() const {
 }
 
 std::string describe(const ChildExit& e) {
-  if (e.timed_out) return "timed out (killed)";
-  if (e.exited) return "exit " + std::to_string(e.code);
-  if (e.signal != 0) return std::string("signal ") + strsignal(e.signal);
+  if (e.timed_out) {
+    return "timed out (killed)";
+  }
+  if (e.exited) {
+    return "exit " + std::to_string(e.code);
+  }
+  if (e.signal != 0) {
+    return std::string("signal ") + strsignal(e.signal);
+  }
   return "not reaped";
 }
 

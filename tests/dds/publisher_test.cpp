@@ -44,11 +44,21 @@ TEST(Publisher, MissingConfigFileIsReportedNotThrown) {
 TEST(Publisher, InvalidSettingsAreReported) {
   for (int which = 0; which < 5; ++which) {
     TelemetryConfig c = good_config();
-    if (which == 0) c.gripper_id.clear();
-    if (which == 1) c.state_rate_hz = 0;
-    if (which == 2) c.state_rate_hz = 20000;
-    if (which == 3) c.domain_id = 500;
-    if (which == 4) c.event_history = 0;
+    if (which == 0) {
+      c.gripper_id.clear();
+    }
+    if (which == 1) {
+      c.state_rate_hz = 0;
+    }
+    if (which == 2) {
+      c.state_rate_hz = 20000;
+    }
+    if (which == 3) {
+      c.domain_id = 500;
+    }
+    if (which == 4) {
+      c.event_history = 0;
+    }
     std::string error;
     EXPECT_EQ(Publisher::create(c, {}, &error), nullptr) << "case " << which;
     EXPECT_FALSE(error.empty()) << "case " << which;
@@ -85,7 +95,9 @@ TEST(Publisher, WorksAfterAFailureAndCounts) {
   auto p = Publisher::create(
       c,
       [&calls] {
-        if (++calls % 2 == 0) throw std::runtime_error("source failed");
+        if (++calls % 2 == 0) {
+          throw std::runtime_error("source failed");
+        }
         return spg::telemetry::StateSample{};
       },
       &error);

@@ -52,7 +52,7 @@ namespace {
 
 /// Runs a program that must fail: exit 2 (reported), not a signal, with `expect` on stderr.
 void expect_reported(Checker& c, const Env& env, const std::string& name,
-                     std::vector<std::string> argv, const std::string& expect) {
+                     const std::vector<std::string>& argv, const std::string& expect) {
   const std::string err = env.dir + "/" + name + ".err";
   const ChildExit e = wait_child(spawn(argv, env.config, env.dir + "/" + name + ".out", err), 30);
   const std::string text = read_text(err);

@@ -32,14 +32,18 @@ std::vector<std::string> subscriber_argv(const Env& env, const std::string& filt
 
 std::string stats_line(const std::string& path, const std::string& stream) {
   for (const auto& l : lines_of(path, "stats")) {
-    if (json_str(l, "stream") == stream) return l;
+    if (json_str(l, "stream") == stream) {
+      return l;
+    }
   }
   return {};
 }
 
 std::string end_line(const std::string& path) {
   for (const auto& l : read_lines(path)) {
-    if (json_str(l, "phase") == "END") return l;
+    if (json_str(l, "phase") == "END") {
+      return l;
+    }
   }
   return {};
 }
@@ -48,11 +52,19 @@ std::string end_line(const std::string& path) {
 bool sweep_events_ok(const std::vector<std::string>& events, const std::string& op, int steps) {
   std::vector<std::string> mine;
   for (const auto& e : events) {
-    if (json_str(e, "operation_id") == op) mine.push_back(e);
+    if (json_str(e, "operation_id") == op) {
+      mine.push_back(e);
+    }
   }
-  if (mine.size() != static_cast<size_t>(steps) + 2) return false;
-  if (json_str(mine.front(), "kind") != "EVENT_STARTED") return false;
-  if (json_str(mine.back(), "kind") != "EVENT_COMPLETED") return false;
+  if (mine.size() != static_cast<size_t>(steps) + 2) {
+    return false;
+  }
+  if (json_str(mine.front(), "kind") != "EVENT_STARTED") {
+    return false;
+  }
+  if (json_str(mine.back(), "kind") != "EVENT_COMPLETED") {
+    return false;
+  }
   for (int k = 1; k <= steps; ++k) {
     const auto& e = mine[static_cast<size_t>(k)];
     if (json_str(e, "kind") != "EVENT_PROGRESS" || json_num(e, "step") != k ||
@@ -184,8 +196,9 @@ int two_grippers(const Env& env) {
   // Filtered by key: only gripper-A on every topic.
   std::map<std::string, std::set<std::string>> ids_a, ids_all;
   for (const std::string t : {"state", "event", "profile"}) {
-    for (const auto& l : lines_of(env.dir + "/a.out", t))
+    for (const auto& l : lines_of(env.dir + "/a.out", t)) {
       ids_a[t].insert(json_str(l, "gripper_id"));
+    }
     for (const auto& l : lines_of(env.dir + "/all.out", t)) {
       ids_all[t].insert(json_str(l, "gripper_id"));
     }
@@ -205,7 +218,9 @@ int two_grippers(const Env& env) {
   for (const auto& l : lines_of(env.dir + "/all.out", "state")) {
     const auto seq = static_cast<uint64_t>(json_num(l, "sequence_number"));
     auto it = last.find(json_str(l, "gripper_id"));
-    if (it != last.end() && seq != it->second + 1) contiguous = false;
+    if (it != last.end() && seq != it->second + 1) {
+      contiguous = false;
+    }
     last[json_str(l, "gripper_id")] = seq;
   }
   c.check(last.size() == 2 && contiguous, "each gripper's state sequence is contiguous by key");

@@ -27,10 +27,18 @@ int main(int argc, char** argv) {
   }
   std::printf("scenario %s, scratch %s, config %s\n", scenario.c_str(), env.dir.c_str(),
               env.config.c_str());
-  if (scenario == "fanout") return fanout(env);
-  if (scenario == "late-joiner") return late_joiner(env);
-  if (scenario == "two-grippers") return two_grippers(env);
-  if (scenario == "bad-config") return bad_config(env);
+  if (scenario == "fanout") {
+    return fanout(env);
+  }
+  if (scenario == "late-joiner") {
+    return late_joiner(env);
+  }
+  if (scenario == "two-grippers") {
+    return two_grippers(env);
+  }
+  if (scenario == "bad-config") {
+    return bad_config(env);
+  }
   std::fprintf(stderr, "unknown scenario %s\n", scenario.c_str());
   return 2;
 }

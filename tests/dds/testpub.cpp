@@ -78,9 +78,7 @@ void event(spg::telemetry::Publisher& pub, EventKind kind, const std::string& op
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   spg::telemetry::TelemetryConfig cfg;
   cfg.gripper_id = "gripper-A";
   std::string op = "op-1";
@@ -198,4 +196,15 @@ int main(int argc, char** argv) {
       100.0 * cpu / wall);
   std::fflush(stdout);
   return st.publish_errors == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "testpub: %s\n", e.what());
+    return 4;
+  }
 }

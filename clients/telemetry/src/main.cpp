@@ -1,10 +1,14 @@
 // spg-telemetry: watch spgd's DDS telemetry (state, stiffness profiles, operation events).
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
+#include <exception>
 
 #include "subscriber.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   spg::telemetry_cli::Options o;
   CLI::App app{"Subscribe to spgd's DDS telemetry and print it (human lines or JSON lines)"};
   std::vector<std::string> topics;
@@ -35,4 +39,15 @@ int main(int argc, char** argv) {
     }
   }
   return spg::telemetry_cli::run_subscriber(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "spg-telemetry: %s\n", e.what());
+    return 2;
+  }
 }
