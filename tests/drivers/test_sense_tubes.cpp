@@ -23,6 +23,8 @@ struct Case {
   double max_median_error;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class SenseTubes : public testing::TestWithParam<Case> {};
 
 }  // namespace
