@@ -12,8 +12,8 @@
 namespace spg {
 namespace {
 
-constexpr int kGridPoints = 101;          // samples of the common range
-constexpr double kMinOverlapMm = 0.2;     // less common range than this: no comparison
+constexpr int kGridPoints = 101;       // samples of the common range
+constexpr double kMinOverlapMm = 0.2;  // less common range than this: no comparison
 
 struct Curve {
   std::vector<double> x, y;
@@ -36,8 +36,8 @@ Curve make_curve(std::vector<std::pair<double, double>> pts) {
 }
 
 double interp(const Curve& c, double x) {
-  std::size_t i = static_cast<std::size_t>(std::upper_bound(c.x.begin(), c.x.end(), x) -
-                                           c.x.begin());
+  std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(c.x.begin(), c.x.end(), x) - c.x.begin());
   i = std::clamp<std::size_t>(i, 1, c.x.size() - 1) - 1;
   const double t = (x - c.x[i]) / (c.x[i + 1] - c.x[i]);
   return c.y[i] + t * (c.y[i + 1] - c.y[i]);
@@ -81,8 +81,8 @@ Classification classify(const StiffnessProfile& profile,
   Classification out;
   for (const auto& t : templates) {
     if (t.label.empty() || !labels.insert(t.label).second) {
-      throw InvalidArgument("BAD_TEMPLATE", "template labels must be non-empty and unique ('" +
-                                                t.label + "')");
+      throw InvalidArgument("BAD_TEMPLATE",
+                            "template labels must be non-empty and unique ('" + t.label + "')");
     }
     std::vector<std::pair<double, double>> tp;
     bool any_force = false;
@@ -95,8 +95,8 @@ Classification classify(const StiffnessProfile& profile,
     }
     const Curve tc = make_curve(tp);
     if (tc.x.size() < 2 || !any_force) {
-      throw InvalidArgument("BAD_TEMPLATE", "template '" + t.label +
-                                                "' needs two distinct deformations and a force");
+      throw InvalidArgument(
+          "BAD_TEMPLATE", "template '" + t.label + "' needs two distinct deformations and a force");
     }
     RankEntry e;
     e.label = t.label;
@@ -147,8 +147,8 @@ std::vector<StiffnessTemplate> parse_compression_csv(const std::string& text) {
                             "line " + std::to_string(n) + ": delta_o_mm is negative");
     }
     if (!out[0].points.empty() && !(d > out[0].points.back().deformation_mm)) {
-      throw InvalidArgument("UNSORTED", "line " + std::to_string(n) +
-                                            ": delta_o_mm must increase from row to row");
+      throw InvalidArgument(
+          "UNSORTED", "line " + std::to_string(n) + ": delta_o_mm must increase from row to row");
     }
     for (std::size_t c = 1; c < f.size(); ++c) {
       out[c - 1].points.push_back({d, detail::parse_number(f[c], n, header[c])});

@@ -42,14 +42,13 @@ std::vector<double> monotone_tangents(const std::vector<double>& x, const std::v
 
 double hermite(const std::vector<double>& x, const std::vector<double>& y,
                const std::vector<double>& m, double xq) {
-  std::size_t i = static_cast<std::size_t>(
-      std::upper_bound(x.begin(), x.end(), xq) - x.begin());
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), xq) - x.begin());
   i = std::clamp<std::size_t>(i, 1, x.size() - 1) - 1;
   const double h = x[i + 1] - x[i];
   const double t = (xq - x[i]) / h;
   const double t2 = t * t, t3 = t2 * t;
-  return (2 * t3 - 3 * t2 + 1) * y[i] + (t3 - 2 * t2 + t) * h * m[i] + (-2 * t3 + 3 * t2) * y[i + 1] +
-         (t3 - t2) * h * m[i + 1];
+  return (2 * t3 - 3 * t2 + 1) * y[i] + (t3 - 2 * t2 + t) * h * m[i] +
+         (-2 * t3 + 3 * t2) * y[i + 1] + (t3 - t2) * h * m[i + 1];
 }
 
 /// Smallest x with interpolant(x) = target, for target within [y.front(), y.back()].
@@ -170,9 +169,8 @@ GraspPrediction GraspPlanner::for_deformation(double deformation_mm) const {
 }
 
 ClosedLoopStep closed_loop_step(TargetKind kind, double target, double applied_pressure_kpa,
-                                double measured_deflection_mm, double gap_mm,
-                                const SpaModel& model, const GraspPlanner& planner,
-                                const ClosedLoopOptions& options) {
+                                double measured_deflection_mm, double gap_mm, const SpaModel& model,
+                                const GraspPlanner& planner, const ClosedLoopOptions& options) {
   if (!(options.max_step_kpa > 0.0) || !(options.tolerance_n > 0.0) ||
       !(options.tolerance_mm > 0.0) || !std::isfinite(options.max_step_kpa)) {
     throw InvalidArgument("INVALID_OPTIONS", "closed-loop options must be positive and finite");

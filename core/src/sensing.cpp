@@ -86,8 +86,8 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
   }
   const bool lg = std::isfinite(input.left_gap_mm), rg = std::isfinite(input.right_gap_mm);
   if (per_side ? !(lg && rg) : !(lg || rg)) {
-    throw InvalidArgument("GAP_MISSING", per_side ? "per-side sensing needs both gaps"
-                                                  : "sensing needs the gap G");
+    throw InvalidArgument(
+        "GAP_MISSING", per_side ? "per-side sensing needs both gaps" : "sensing needs the gap G");
   }
   StiffnessProfile prof;
   prof.source = options.source;
@@ -129,9 +129,8 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
     st.symmetric_deflection_mm = s.symmetric_deflection_mm;
     st.left_deflection_mm = s.left_deflection_mm;
     st.right_deflection_mm = s.right_deflection_mm;
-    const double sigma =
-        std::isfinite(s.deflection_sigma_mm) ? s.deflection_sigma_mm
-                                             : options.default_deflection_sigma_mm;
+    const double sigma = std::isfinite(s.deflection_sigma_mm) ? s.deflection_sigma_mm
+                                                              : options.default_deflection_sigma_mm;
     const bool have_sides =
         std::isfinite(s.left_deflection_mm) && std::isfinite(s.right_deflection_mm);
     const auto reject = [&](const std::string& why) {
@@ -152,10 +151,10 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
       dr = s.right_deflection_mm;
       st.deflection_mm = 0.5 * (dl + dr);
     } else {
-      st.deflection_mm = std::isfinite(s.symmetric_deflection_mm)
-                             ? s.symmetric_deflection_mm
-                             : (have_sides ? 0.5 * (s.left_deflection_mm + s.right_deflection_mm)
-                                           : kNaN);
+      st.deflection_mm =
+          std::isfinite(s.symmetric_deflection_mm)
+              ? s.symmetric_deflection_mm
+              : (have_sides ? 0.5 * (s.left_deflection_mm + s.right_deflection_mm) : kNaN);
       if (!std::isfinite(st.deflection_mm)) {
         reject("NO_DEFLECTION");
         continue;

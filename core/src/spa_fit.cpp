@@ -91,8 +91,8 @@ SpaLine fit_pressure(double pressure, std::vector<CalibrationPoint> pts, const F
     if (!distinct(rest)) break;
     const Eigen::Vector2d xi(pts[idx].deflection_mm, 1.0);
     RejectedPoint r{pts[idx], "OUTLIER",
-                    "externally studentized residual " + num(std::round(t * 100) / 100) +
-                        " > " + num(opt.outlier_t) + " (residual " +
+                    "externally studentized residual " + num(std::round(t * 100) / 100) + " > " +
+                        num(opt.outlier_t) + " (residual " +
                         num(std::round(f.residual(static_cast<Eigen::Index>(idx)) * 1e4) / 1e4) +
                         " N from the line through the other points)"};
     rejected.push_back(r);
@@ -157,9 +157,9 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
     }
     auto& group = by_pressure[p.pressure_kpa];
     if (p.force_n == 0.0) {
-      result.rejected.push_back(
-          {p, "NO_CONTACT", "force 0: the actuator does not reach the load cell (outside the "
-                            "linear regime)"});
+      result.rejected.push_back({p, "NO_CONTACT",
+                                 "force 0: the actuator does not reach the load cell (outside the "
+                                 "linear regime)"});
       continue;
     }
     group.push_back(p);

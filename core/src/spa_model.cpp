@@ -45,7 +45,7 @@ SpaModel::SpaModel(std::vector<SpaLine> lines, std::string name)
     : lines_(std::move(lines)), name_(std::move(name)) {
   if (lines_.empty()) throw InvalidArgument("EMPTY_MODEL", "an SPA model needs at least one line");
   for (const auto& l : lines_) {
-    const double vals[] = {l.pressure_kpa,     l.slope_n_per_mm, l.intercept_n,
+    const double vals[] = {l.pressure_kpa,        l.slope_n_per_mm,   l.intercept_n,
                            l.slope_ci95_n_per_mm, l.intercept_ci95_n, l.rmse_n,
                            l.mean_deflection_mm};
     for (double v : vals) {
@@ -95,9 +95,8 @@ SpaLine SpaModel::line_at(double pressure_kpa) const {
                          ".." + num(hi) + " kPa",
                      lo, hi);
   }
-  auto it = std::lower_bound(
-      lines_.begin(), lines_.end(), pressure_kpa,
-      [](const SpaLine& l, double p) { return l.pressure_kpa < p; });
+  auto it = std::lower_bound(lines_.begin(), lines_.end(), pressure_kpa,
+                             [](const SpaLine& l, double p) { return l.pressure_kpa < p; });
   if (it->pressure_kpa == pressure_kpa) return *it;
   const SpaLine& b = *it;
   const SpaLine& a = *(it - 1);
@@ -187,10 +186,14 @@ std::string SpaModel::to_text() const {
   std::replace(name.begin(), name.end(), '\n', ' ');
   std::replace(name.begin(), name.end(), '\r', ' ');
   std::ostringstream out;
-  out << kMagic << "\n" << "name: " << name << "\n" << kHeader << "\n";
+  out << kMagic << "\n"
+      << "name: " << name << "\n"
+      << kHeader << "\n";
   for (const auto& l : lines_) {
-    out << detail::format_number(l.pressure_kpa) << ',' << detail::format_number(l.slope_n_per_mm) << ',' << detail::format_number(l.intercept_n) << ','
-        << detail::format_number(l.slope_ci95_n_per_mm) << ',' << detail::format_number(l.intercept_ci95_n) << ',' << detail::format_number(l.rmse_n)
+    out << detail::format_number(l.pressure_kpa) << ',' << detail::format_number(l.slope_n_per_mm)
+        << ',' << detail::format_number(l.intercept_n) << ','
+        << detail::format_number(l.slope_ci95_n_per_mm) << ','
+        << detail::format_number(l.intercept_ci95_n) << ',' << detail::format_number(l.rmse_n)
         << ',' << l.points_used << ',' << detail::format_number(l.mean_deflection_mm) << "\n";
   }
   return out.str();

@@ -53,8 +53,8 @@ double regularized_incomplete_beta(double x, double a, double b) {
   }
   if (x == 0.0) return 0.0;
   if (x == 1.0) return 1.0;
-  const double ln_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                          a * std::log(x) + b * std::log1p(-x);
+  const double ln_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(ln_front);
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_cf(x, a, b) / a;
   return 1.0 - front * beta_cf(1.0 - x, b, a) / b;

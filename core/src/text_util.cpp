@@ -41,8 +41,8 @@ std::vector<std::string> split_fields(const std::string& line) {
   std::size_t pos = 0;
   while (true) {
     const auto comma = line.find(',', pos);
-    out.push_back(trim(line.substr(pos, comma == std::string::npos ? std::string::npos
-                                                                    : comma - pos)));
+    out.push_back(
+        trim(line.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos)));
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }

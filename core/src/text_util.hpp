@@ -6,7 +6,7 @@
 namespace spg::detail {
 
 struct TextLine {
-  int number = 0;  ///< 1-based line number in the input
+  int number = 0;    ///< 1-based line number in the input
   std::string text;  ///< trimmed, never empty, never a '#' comment
 };
 

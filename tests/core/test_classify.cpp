@@ -89,9 +89,13 @@ TEST(Classify, BadInputHasStableReasons) {
   EXPECT_EQ(reason([&] { classify(p, {}); }).rfind("NO_TEMPLATES", 0), 0u);
   EXPECT_EQ(reason([&] { classify(StiffnessProfile{}, good); }).rfind("PROFILE_UNUSABLE", 0), 0u);
   EXPECT_EQ(reason([&] { classify(p, {good[0], good[0]}); }).rfind("BAD_TEMPLATE", 0), 0u);
-  EXPECT_EQ(reason([&] { classify(p, {{"z", {{0.1, 0.0}, {1, 0.0}}}}); }).rfind("BAD_TEMPLATE", 0),
+  EXPECT_EQ(reason([&] {
+              classify(p, {{"z", {{0.1, 0.0}, {1, 0.0}}}});
+            }).rfind("BAD_TEMPLATE", 0),
             0u);
-  EXPECT_EQ(reason([&] { classify(p, {{"n", {{0.1, NAN}, {1, 0.1}}}}); }).rfind("NON_FINITE", 0),
+  EXPECT_EQ(reason([&] {
+              classify(p, {{"n", {{0.1, NAN}, {1, 0.1}}}});
+            }).rfind("NON_FINITE", 0),
             0u);
   EXPECT_EQ(reason([] { parse_compression_csv(""); }).rfind("EMPTY_TABLE", 0), 0u);
   EXPECT_EQ(reason([] { parse_compression_csv("x,a_n\n0.1,1\n"); }).rfind("BAD_HEADER", 0), 0u);
@@ -100,11 +104,12 @@ TEST(Classify, BadInputHasStableReasons) {
   const std::string r = reason([] { parse_compression_csv("delta_o_mm,a_n\n0.1,1\n0.2,q\n"); });
   EXPECT_EQ(r.rfind("PARSE_ERROR", 0), 0u);
   EXPECT_NE(r.find("line 3"), std::string::npos) << r;
-  EXPECT_EQ(reason([] { parse_compression_csv("delta_o_mm,a_n\n0.2,1\n0.1,2\n"); })
-                .rfind("UNSORTED", 0),
-            0u);
-  EXPECT_EQ(reason([] { parse_compression_csv("delta_o_mm,a_n\n0.1,nan\n0.2,2\n"); })
-                .rfind("NON_FINITE", 0),
+  EXPECT_EQ(
+      reason([] { parse_compression_csv("delta_o_mm,a_n\n0.2,1\n0.1,2\n"); }).rfind("UNSORTED", 0),
+      0u);
+  EXPECT_EQ(reason([] {
+              parse_compression_csv("delta_o_mm,a_n\n0.1,nan\n0.2,2\n");
+            }).rfind("NON_FINITE", 0),
             0u);
 }
 

@@ -96,8 +96,8 @@ TEST(Planner, NonMonotoneDataIsMadeMonotoneByRunningMax) {
 }
 
 TEST(Planner, RefusesUnreachableAndBadTargets) {
-  const GraspPlanner g(sense_stiffness(test::published_sweep("thick"),
-                                       test::symmetric(test::published_model())));
+  const GraspPlanner g(
+      sense_stiffness(test::published_sweep("thick"), test::symmetric(test::published_model())));
   try {
     g.for_force(g.max_force_n() + 0.1);
     FAIL();

@@ -12,8 +12,7 @@
 namespace spg {
 namespace {
 
-std::string fp_reason(const SensingInput& in, const GripperModel& m,
-                      const SensingOptions& o = {}) {
+std::string fp_reason(const SensingInput& in, const GripperModel& m, const SensingOptions& o = {}) {
   try {
     sense_stiffness(in, m, o);
   } catch (const Error& e) {

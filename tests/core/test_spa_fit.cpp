@@ -13,8 +13,9 @@
 namespace spg {
 namespace {
 
-FitResult fit_table4() { return fit_spa_model(parse_calibration_csv(test::read_data(
-    "spa_calibration_srt_m3064.csv"))); }
+FitResult fit_table4() {
+  return fit_spa_model(parse_calibration_csv(test::read_data("spa_calibration_srt_m3064.csv")));
+}
 
 template <typename E>
 std::string reason_of(const std::function<void()>& f) {
@@ -96,9 +97,11 @@ TEST(SpaFit, TailTreatmentIncludingZerosDoesNotReproduce10kPa) {
   }
   FitOptions opt;
   opt.outlier_t = 1e9;  // outlier rule off; drop the typo by hand
-  pts.erase(std::remove_if(pts.begin(), pts.end(), [](const CalibrationPoint& p) {
-              return p.pressure_kpa == 10.0 && p.deflection_mm == 4.8;
-            }), pts.end());
+  pts.erase(std::remove_if(pts.begin(), pts.end(),
+                           [](const CalibrationPoint& p) {
+                             return p.pressure_kpa == 10.0 && p.deflection_mm == 4.8;
+                           }),
+            pts.end());
   const SpaLine l = fit_spa_model(pts, opt).model.lines()[0];
   std::printf("10 kPa with zero tail: a=%.4f b=%.4f\n", l.slope_n_per_mm, l.intercept_n);
   EXPECT_NEAR(l.slope_n_per_mm, -0.0346, 0.0005);
@@ -110,8 +113,7 @@ TEST(SpaFit, HandComputedLineAndBounds) {
   // the LS line is exactly y = 2 - 0.5 x; SSE = 0.04, s^2 = 0.02, Sxx = 5, xbar = 1.5,
   // ci_a = t(0.975, 2) * sqrt(0.02 / 5) = 4.3027 * 0.063246 = 0.27212,
   // ci_b = 4.3027 * sqrt(0.02 * (1/4 + 2.25/5)) = 4.3027 * 0.118322 = 0.50911.
-  std::vector<CalibrationPoint> pts = {
-      {0, 20, 2.1}, {1, 20, 1.4}, {2, 20, 0.9}, {3, 20, 0.6}};
+  std::vector<CalibrationPoint> pts = {{0, 20, 2.1}, {1, 20, 1.4}, {2, 20, 0.9}, {3, 20, 0.6}};
   FitOptions opt;
   opt.outlier_t = 1e9;
   const SpaLine l = fit_spa_model(pts, opt).model.lines().at(0);
@@ -183,9 +185,8 @@ TEST(SpaFit, CsvParserNamesTheLine) {
     EXPECT_EQ(e.reason(), "PARSE_ERROR");
     EXPECT_NE(std::string(e.what()).find("line 4"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(reason_of<InvalidArgument>([] {
-              parse_calibration_csv("delta_s_mm,pressure_kpa,force_n\n0,10,nan\n");
-            }),
+  EXPECT_EQ(reason_of<InvalidArgument>(
+                [] { parse_calibration_csv("delta_s_mm,pressure_kpa,force_n\n0,10,nan\n"); }),
             "NON_FINITE");
 }
 

@@ -109,8 +109,8 @@ TEST(SpaModel, ConstructorRejectsBadLines) {
 }
 
 TEST(SpaModel, TextFormatRoundTripsExactly) {
-  const SpaModel m = fit_spa_model(parse_calibration_csv(
-      test::read_data("spa_calibration_srt_m3064.csv"))).model;
+  const SpaModel m =
+      fit_spa_model(parse_calibration_csv(test::read_data("spa_calibration_srt_m3064.csv"))).model;
   SpaModel named(m.lines(), "SRT M3064 test");
   const std::string text = named.to_text();
   std::printf("%s", text.c_str());

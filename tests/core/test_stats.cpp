@@ -13,7 +13,7 @@ TEST(Stats, StudentTQuantileMatchesTextbookTable) {
     double p, dof, t;
   };
   // Standard t table (e.g. any statistics textbook appendix), 3 decimals.
-  const Row rows[] = {{0.975, 1, 12.706}, {0.975, 2, 4.303}, {0.975, 5, 2.571},
+  const Row rows[] = {{0.975, 1, 12.706}, {0.975, 2, 4.303},  {0.975, 5, 2.571},
                       {0.975, 10, 2.228}, {0.975, 30, 2.042}, {0.975, 120, 1.980},
                       {0.995, 10, 3.169}, {0.95, 20, 1.725},  {0.9, 4, 1.533}};
   for (const auto& r : rows) {
