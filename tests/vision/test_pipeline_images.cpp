@@ -189,6 +189,32 @@ TEST(PipelineImages, OccludedMissingAndAmbiguousTipsAreRejected) {
   EXPECT_EQ(m.reason, kBadImage);
 }
 
+// However little of the marker the object covers, the frame is either rejected or right.
+TEST(PipelineImages, PartlyCoveredMarkerIsRejectedOrRightNeverWrong) {
+  const StereoCalibration cal = study_calibration();
+  const StereoPipeline pipe(cal);
+  int rejected = 0, accurate = 0;
+  for (double fraction = 0.02; fraction <= 0.5; fraction += 0.02) {
+    RenderOptions o;
+    o.occlude_beyond_mm = 0.5;
+    o.occluded_fraction = fraction;  // of the 13 mm plate; its white margin is 1.5 mm = 0.115
+    const RenderedFrame f = render_stereo(cal, study_scene(3.0), o);
+    const FrameMeasurement m = pipe.measure(f.images);
+    const double err = m.valid ? cv::norm(m.left_tip_mm - f.truth.left_tip_mm) : NAN;
+    std::printf("[figures] covered %.0f%% of the plate (%.2f mm): %s %s %s\n", 100 * fraction,
+                13.0 * fraction, m.valid ? "measured, tip error" : "rejected",
+                m.valid ? std::to_string(err).c_str() : m.reason.c_str(), m.detail.c_str());
+    if (m.valid) {
+      EXPECT_LT(err, 0.05) << "covered " << fraction;
+      ++accurate;
+    } else {
+      EXPECT_TRUE(m.reason == kTipOccluded || m.reason == kTipNotFound) << m.reason;
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 10);  // most coverages hide part of the marker itself
+}
+
 TEST(PipelineImages, LowContrastObjectGivesNoWidthButValidTips) {
   const StereoCalibration cal = study_calibration();
   Scene s = study_scene(0.0);

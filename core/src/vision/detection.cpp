@@ -60,7 +60,7 @@ struct Line {
 /// Fit the marker's outer edge between corners a and b: sub-pixel step positions along the
 /// normal (integral of the normalised profile), then a total-least-squares line.
 bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward, Line* out,
-              double* rms) {
+              double* rms, double* light_level) {
   const cv::Point2d ab = b - a;
   const double len = std::hypot(ab.x, ab.y);
   if (len < 8) return false;
@@ -71,6 +71,7 @@ bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward
   const int half = 4;  // profile from 4 px inside (black border) to 4 px outside (white plate)
   std::vector<cv::Point2d> pts;
   pts.reserve(samples);
+  double light_sum = 0;
   for (int i = 0; i < samples; ++i) {
     const double f = 0.15 + 0.7 * (i + 0.5) / samples;
     const cv::Point2d c = a + f * ab;
@@ -88,8 +89,10 @@ bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward
     const double offset = half + 0.5 - sum;
     if (std::abs(offset) > half - 1) continue;
     pts.push_back(c + offset * n);
+    light_sum += light;
   }
   if (static_cast<int>(pts.size()) < samples / 2) return false;
+  *light_level = light_sum / static_cast<double>(pts.size());
   cv::Vec4d l;
   cv::fitLine(pts, l, cv::DIST_L2, 0, 1e-6, 1e-6);
   out->d = {l[0], l[1]};
@@ -120,16 +123,27 @@ MarkerFound refine(const cv::Mat& g, const std::vector<cv::Point2f>& c, double s
   for (int i = 0; i < 4; ++i) q[i] = {(c[i].x + 0.5) * scale - 0.5, (c[i].y + 0.5) * scale - 0.5};
   const cv::Point2d centroid = 0.25 * (q[0] + q[1] + q[2] + q[3]);
   Line sides[4];
-  double worst = 0;
+  double worst = 0, light[4] = {0, 0, 0, 0};
   for (int i = 0; i < 4; ++i) {
     const cv::Point2d a = q[i], b = q[(i + 1) % 4];
     double rms = 0;
-    if (!fit_side(g, a, b, centroid - 0.5 * (a + b), &sides[i], &rms)) {
+    if (!fit_side(g, a, b, centroid - 0.5 * (a + b), &sides[i], &rms, &light[i])) {
       m.reason = kTipOccluded;
       m.detail = "marker side " + std::to_string(i) + " has no clean edge (partly covered?)";
       return m;
     }
     worst = std::max(worst, rms);
+  }
+  // The white plate must surround the marker on all four sides: a darker side means something
+  // (the object) covers the plate there and may cover the border too.
+  const double lmin = *std::min_element(light, light + 4), lmax = *std::max_element(light, light + 4);
+  if (lmin < 0.8 * lmax) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "plate around the marker not uniform: side brightness %.0f vs "
+                  "%.0f (min/max must be >= 0.8)", lmin, lmax);
+    m.reason = kTipOccluded;
+    m.detail = buf;
+    return m;
   }
   for (int i = 0; i < 4; ++i)
     if (!intersect(sides[(i + 3) % 4], sides[i], &m.corners[i])) {

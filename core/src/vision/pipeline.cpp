@@ -1,7 +1,9 @@
 #include "spg/vision/pipeline.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <tuple>
 #include <opencv2/imgproc.hpp>
 
 #include "detection.hpp"
@@ -152,6 +154,28 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
     for (const detail::MarkerFound* f : {&found[i].left, &found[i].right})
       if (!f->found)
         return rejected(m, f->reason, "camera " + std::to_string(i + 1) + ": " + f->detail);
+  }
+  // The marker's physical size: triangulate its corners, compare the side lengths.
+  for (const auto& [f1, f2, marker, name] :
+       {std::tuple{&found[0].left, &found[1].left, &opt_.left_marker, "left"},
+        std::tuple{&found[0].right, &found[1].right, &opt_.right_marker, "right"}}) {
+    cv::Vec3d X[4];
+    for (int k = 0; k < 4; ++k) {
+      const Correspondence c{{f1->corners[k].x, f1->corners[k].y}, {f2->corners[k].x, f2->corners[k].y}};
+      X[k] = detail::triangulate(cal_, F_, undistorted(cal_, c)).X;
+    }
+    double lo = 1e9, hi = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double l = cv::norm(X[(k + 1) % 4] - X[k]);
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    const double tol = opt_.max_marker_size_error * marker->size_mm;
+    if (!(lo >= marker->size_mm - tol) || !(hi <= marker->size_mm + tol))
+      return rejected(m, kTipOccluded,
+                      std::string(name) + " tip marker" +
+                          fmt(": sides %.3f..%.3f mm, expected %.3f mm", lo, hi, marker->size_mm) +
+                          fmt(" +- %.3f mm (partly covered?)", tol));
   }
   // Triangulate the marker centres, then move to the tips by the mounting offsets.
   StereoObservation centres;

@@ -36,6 +36,9 @@ struct PipelineOptions {
   int detection_downscale = 2;
   /// A detected marker whose opposite sides differ by more than this ratio is partly covered.
   double max_side_ratio = 1.15;
+  /// Each marker's four corners are triangulated: a side whose 3D length differs from
+  /// TipMarker::size_mm by more than this fraction means a partly covered (or wrong) marker.
+  double max_marker_size_error = 0.04;
   bool find_edges = true;         ///< image path: search the object's edges between the tips
   double min_edge_contrast = 20;  ///< colour distance object vs background (grey levels)
 };
