@@ -17,10 +17,11 @@ void check_cancel(const CancelFn& cancelled, const std::string& where) {
 
 void check_rule(const SettleRule& r) {
   if (!(r.tolerance_kpa > 0.0) || r.consecutive_reads < 1 || !(r.poll_interval_s >= 0.0) ||
-      !(r.timeout_s > 0.0) || r.stuck_reads < 2 || !(r.hold_check_s >= 0.0)) {
+      !(r.timeout_s > 0.0) || r.stuck_reads < 2 || !(r.hold_check_s >= 0.0) ||
+      !(r.dwell_s >= 0.0)) {
     throw InvalidArgument("INVALID_PLAN",
                           "settle rule needs tolerance > 0, reads >= 1, interval >= 0, "
-                          "timeout > 0, stuck_reads >= 2, hold_check >= 0");
+                          "timeout > 0, stuck_reads >= 2, hold_check and dwell >= 0");
   }
 }
 
@@ -77,6 +78,7 @@ double settle_at(Driver& driver, double p, const SettleRule& rule, const CancelF
       sum += v;
       if (++in_band >= rule.consecutive_reads) {
         if (settle_time_s) *settle_time_s = static_cast<double>(driver.now_ns() - start) * 1e-9;
+        driver.sleep_for_s(rule.dwell_s);
         return sum / in_band;
       }
       below_after = 0;

@@ -112,3 +112,53 @@ INSTANTIATE_TEST_SUITE_P(StudyTubes, SenseTubes,
                                          Case{"medium", MockObject::kMedium, 0.05},
                                          Case{"thick", MockObject::kThick, 0.10}),
                          [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
+
+// Two SPAs that behave differently (left 15 % stronger): the per-side path with per-side models
+// recovers each side's deflection and force.
+TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
+  MockConfig c;
+  c.time_scale = 50.0;
+  c.clock = MockClockMode::kStepped;
+  c.object = MockObject::kMedium;
+  c.left_force_scale = 1.15;
+  MockDriver d(c);
+  ASSERT_TRUE(d.configure().ok);
+  ASSERT_TRUE(d.activate().ok);
+  const vision::StereoPipeline pipeline(*d.calibration());
+  std::map<double, MockTruth> truth;
+  const SweepResult sweep = run_sweep(d, pipeline, SweepPlan{}, [] { return false; },
+                                      [&](const SweepProgress& p) {
+                                        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
+                                      });
+  std::vector<SpaLine> left_lines = default_srt_m3064_model().lines();
+  for (SpaLine& l : left_lines) {
+    l.slope_n_per_mm *= 1.15;
+    l.intercept_n *= 1.15;
+  }
+  const GripperModel model{SpaModel(left_lines, "left x1.15"), default_srt_m3064_model()};
+  SensingOptions options;
+  options.source = DeflectionSource::kPerSide;
+  const StiffnessProfile profile = sense_stiffness(sweep.input, model, options);
+  std::cout << std::fixed << std::setprecision(3)
+            << "    P kPa | left defl true meas  F true  sensed | right defl true meas  F true  "
+               "sensed\n";
+  std::vector<double> errors;
+  for (const ProfileStep& s : profile.steps) {
+    if (!s.accepted) continue;
+    const MockTruth& t = truth[s.pressure_kpa];
+    std::cout << "    " << std::setw(5) << s.pressure_kpa << " | " << t.left.deflection_mm << " "
+              << s.left_deflection_mm << " " << t.left.force_n << " " << s.left_force_n << " | "
+              << t.right.deflection_mm << " " << s.right_deflection_mm << " " << t.right.force_n
+              << " " << s.right_force_n << "\n";
+    EXPECT_GT(t.left.deflection_mm, t.right.deflection_mm);
+    EXPECT_NEAR(s.left_deflection_mm, t.left.deflection_mm, 0.05);
+    EXPECT_NEAR(s.right_deflection_mm, t.right.deflection_mm, 0.05);
+    errors.push_back(std::abs(s.left_force_n - t.left.force_n) / t.left.force_n);
+    errors.push_back(std::abs(s.right_force_n - t.right.force_n) / t.right.force_n);
+  }
+  ASSERT_GE(errors.size(), 10u);
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2];
+  std::cout << "    per-side median relative force error " << 100 * median << " %\n";
+  EXPECT_LE(median, 0.05);
+}

@@ -33,6 +33,9 @@ struct SettleRule {
   int stuck_reads = 25;
   /// Once settled, reads below command - 2 tolerances for consecutive_reads reads, or after the
   /// hold check: PRESSURE_SAG.
+  /// Once settled, wait this long before going on (the regulator's last approach inside the band
+  /// and the SPA's mechanical settling; without it the capture sees the band's edge).
+  double dwell_s = 0.5;
   double hold_check_s = 0.5;     ///< after the capture, the pressure is read again after this
 };
 
