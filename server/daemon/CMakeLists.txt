@@ -1,5 +1,5 @@
 # spgd: the daemon. spg_server holds everything but main() so that tests run the service in-process.
-set(SPG_TEMPLATES_FILE ${PROJECT_SOURCE_DIR}/deploy/templates/compression_tests.csv)
+set(SPG_TEMPLATES_FILE ${CMAKE_CURRENT_SOURCE_DIR}/../../deploy/templates/compression_tests.csv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPG_TEMPLATES_FILE})
 file(READ ${SPG_TEMPLATES_FILE} SPG_TEMPLATES_CSV)
 configure_file(src/builtin_templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_templates.cpp @ONLY)

@@ -1,4 +1,5 @@
 # spg_proto: the generated C++ messages and gRPC stubs of package spg.v1 (no project warnings).
+get_filename_component(SPG_PROTO_IMPORT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(SPG_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/error.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/model.proto
@@ -13,14 +14,14 @@ file(MAKE_DIRECTORY ${SPG_PROTO_GEN_DIR})
 # one file, whoever imports it, and the descriptors carry their package path), so run it in a
 # function scope whose CMAKE_CURRENT_SOURCE_DIR is proto/.
 function(spg_proto_generate)
-  set(CMAKE_CURRENT_SOURCE_DIR ${PROJECT_SOURCE_DIR}/proto)
+  set(CMAKE_CURRENT_SOURCE_DIR ${SPG_PROTO_IMPORT_ROOT})
   protobuf_generate(TARGET spg_proto LANGUAGE cpp
-    IMPORT_DIRS ${PROJECT_SOURCE_DIR}/proto
+    IMPORT_DIRS ${SPG_PROTO_IMPORT_ROOT}
     PROTOC_OUT_DIR ${SPG_PROTO_GEN_DIR})
   protobuf_generate(TARGET spg_proto LANGUAGE grpc
     PLUGIN protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
     GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
-    IMPORT_DIRS ${PROJECT_SOURCE_DIR}/proto
+    IMPORT_DIRS ${SPG_PROTO_IMPORT_ROOT}
     PROTOC_OUT_DIR ${SPG_PROTO_GEN_DIR})
 endfunction()
 spg_proto_generate()
@@ -29,5 +30,5 @@ target_link_libraries(spg_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 set_target_properties(spg_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # For clients that generate their own stubs (e.g. Python): where the .proto files live.
-set(SPG_PROTO_ROOT ${PROJECT_SOURCE_DIR}/proto CACHE INTERNAL "Import root of the spg .proto files")
+set(SPG_PROTO_ROOT ${SPG_PROTO_IMPORT_ROOT} CACHE INTERNAL "Import root of the spg .proto files")
 set(SPG_PROTO_FILES ${SPG_PROTO_FILES} CACHE INTERNAL "The spg.v1 .proto files")

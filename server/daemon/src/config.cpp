@@ -118,7 +118,7 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
     throw ConfigError("(document)", std::string("YAML syntax error: ") + e.what());
   }
   DaemonConfig cfg;
-  if (!root || root.IsNull()) return cfg;
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw ConfigError("(document)", "must be a mapping of keys");
   reject_unknown(root, "", {"listen", "gripper_id", "storage", "driver", "safety", "sensing",
                             "telemetry", "log"});
