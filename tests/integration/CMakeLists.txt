@@ -1,0 +1,35 @@
+# Integration tests: the real spgd binary as its own process on a free loopback port, the mock
+# driver, per-test storage and config; driven through spgctl, the C++ client and the Python example.
+if(NOT TARGET spgd OR NOT TARGET spgctl OR NOT TARGET spg_client)
+  message(STATUS "tests/integration: spgd, spgctl or spg_client missing; integration tests skipped")
+  return()
+endif()
+
+add_library(spg_integration_harness STATIC harness.cpp truth.cpp checks.cpp)
+target_include_directories(spg_integration_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(spg_integration_harness PUBLIC
+  SPG_TEST_SPGD="$<TARGET_FILE:spgd>"
+  SPG_TEST_SPGCTL="$<TARGET_FILE:spgctl>"
+  SPG_TEST_DATA_DIR="${SPG_TEST_DATA}"
+  SPG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPG_TEST_PYTHON="${Python3_EXECUTABLE}"
+  SPG_TEST_PYTHON_STUBS="${SPG_PYTHON_STUBS_DIR}")
+target_link_libraries(spg_integration_harness PUBLIC spg_client spg_drivers GTest::gtest
+  PRIVATE spg_warnings)
+
+set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example)
+foreach(name ${SPG_INTEGRATION_TESTS})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp)
+    continue()
+  endif()
+  add_executable(spg_it_${name} test_${name}.cpp)
+  target_link_libraries(spg_it_${name} PRIVATE spg_integration_harness GTest::gtest_main
+    spg_warnings)
+  # The daemons and tools these tests spawn must be built first.
+  add_dependencies(spg_it_${name} spgd spgctl)
+  gtest_discover_tests(spg_it_${name} PROPERTIES LABELS integration TIMEOUT 300
+    DISCOVERY_TIMEOUT 30)
+endforeach()
+if(TARGET spg_python_stubs AND TARGET spg_it_python_example)
+  add_dependencies(spg_it_python_example spg_python_stubs)
+endif()
