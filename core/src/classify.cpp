@@ -27,7 +27,9 @@ Curve make_curve(std::vector<std::pair<double, double>> pts) {
   for (std::size_t i = 0; i < pts.size();) {
     std::size_t j = i;
     double sum = 0.0;
-    while (j < pts.size() && pts[j].first == pts[i].first) sum += pts[j++].second;
+    while (j < pts.size() && pts[j].first == pts[i].first) {
+      sum += pts[j++].second;
+    }
     c.x.push_back(pts[i].first);
     c.y.push_back(sum / static_cast<double>(j - i));
     i = j;
@@ -47,7 +49,9 @@ double interp(const Curve& c, double x) {
 double distance(const Curve& sensed, const Curve& tmpl) {
   const double lo = std::max(sensed.x.front(), tmpl.x.front());
   const double hi = std::min(sensed.x.back(), tmpl.x.back());
-  if (!(hi - lo >= kMinOverlapMm)) return std::numeric_limits<double>::infinity();
+  if (!(hi - lo >= kMinOverlapMm)) {
+    return std::numeric_limits<double>::infinity();
+  }
   double diff2 = 0.0, ref2 = 0.0;
   for (int i = 0; i < kGridPoints; ++i) {
     const double x = lo + (hi - lo) * i / (kGridPoints - 1);
@@ -56,7 +60,9 @@ double distance(const Curve& sensed, const Curve& tmpl) {
     diff2 += d * d;
     ref2 += ft * ft;
   }
-  if (!(ref2 > 0.0)) return std::numeric_limits<double>::infinity();
+  if (!(ref2 > 0.0)) {
+    return std::numeric_limits<double>::infinity();
+  }
   return std::sqrt(diff2 / ref2);
 }
 
@@ -64,7 +70,9 @@ double distance(const Curve& sensed, const Curve& tmpl) {
 
 Classification classify(const StiffnessProfile& profile,
                         const std::vector<StiffnessTemplate>& templates) {
-  if (templates.empty()) throw InvalidArgument("NO_TEMPLATES", "no templates to classify against");
+  if (templates.empty()) {
+    throw InvalidArgument("NO_TEMPLATES", "no templates to classify against");
+  }
   std::vector<std::pair<double, double>> sp;
   for (const auto& c : profile.curve) {
     if (!std::isfinite(c.deformation_mm) || !std::isfinite(c.force_n)) {
@@ -117,7 +125,9 @@ Classification classify(const StiffnessProfile& profile,
 
 std::vector<StiffnessTemplate> parse_compression_csv(const std::string& text) {
   const auto lines = detail::content_lines(text);
-  if (lines.empty()) throw InvalidArgument("EMPTY_TABLE", "the compression table is empty");
+  if (lines.empty()) {
+    throw InvalidArgument("EMPTY_TABLE", "the compression table is empty");
+  }
   const auto header = detail::split_fields(lines[0].text);
   const std::string where = "line " + std::to_string(lines[0].number) + ": ";
   if (header.size() < 2 || header[0] != "delta_o_mm") {

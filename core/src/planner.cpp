@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "spg/core/error.hpp"
 #include "text_util.hpp"
@@ -17,7 +18,9 @@ std::string num(double v) { return detail::format_brief(v); }
 std::vector<double> monotone_tangents(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
   std::vector<double> delta(n - 1), m(n);
-  for (std::size_t i = 0; i + 1 < n; ++i) delta[i] = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    delta[i] = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+  }
   m[0] = delta[0];
   m[n - 1] = delta[n - 2];
   for (std::size_t i = 1; i + 1 < n; ++i) {
@@ -54,10 +57,16 @@ double hermite(const std::vector<double>& x, const std::vector<double>& y,
 /// Smallest x with interpolant(x) = target, for target within [y.front(), y.back()].
 double invert(const std::vector<double>& x, const std::vector<double>& y,
               const std::vector<double>& m, double target) {
-  if (target <= y.front()) return x.front();
+  if (target <= y.front()) {
+    return x.front();
+  }
   std::size_t i = 0;
-  while (i + 1 < y.size() && y[i + 1] < target) ++i;
-  if (i + 1 >= y.size()) return x.back();
+  while (i + 1 < y.size() && y[i + 1] < target) {
+    ++i;
+  }
+  if (i + 1 >= y.size()) {
+    return x.back();
+  }
   double lo = x[i], hi = x[i + 1];
   for (int it = 0; it < 200 && hi - lo > 1e-12; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -82,7 +91,9 @@ void check_target(double v, const char* what) {
 GraspPlanner::GraspPlanner(const StiffnessProfile& profile) {
   std::vector<GraspPrediction> pts;
   for (const auto& s : profile.steps) {
-    if (!s.accepted) continue;
+    if (!s.accepted) {
+      continue;
+    }
     if (!std::isfinite(s.pressure_kpa) || !std::isfinite(s.deformation_mm) ||
         !std::isfinite(s.force_n) || s.pressure_kpa < 0.0) {
       throw InvalidArgument("PROFILE_UNUSABLE", "an accepted profile step has non-finite values");
@@ -99,15 +110,20 @@ GraspPlanner::GraspPlanner(const StiffnessProfile& profile) {
     }
   }
   // The rest point: 0 kPa, no deformation, no force (unless a 0 kPa step was accepted).
-  if (pts.empty() || pts.front().pressure_kpa > 0.0) pts.insert(pts.begin(), {0.0, 0.0, 0.0});
+  if (pts.empty() || pts.front().pressure_kpa > 0.0) {
+    pts.insert(pts.begin(), {0.0, 0.0, 0.0});
+  }
   if (pts.size() < 2) {
     throw FailedPrecondition("PROFILE_UNUSABLE",
                              "the profile needs at least one accepted step to plan a grasp");
   }
-  double dmax = -INFINITY, fmax = -INFINITY;
+  double dmax = -std::numeric_limits<double>::infinity();
+  double fmax = dmax;
   for (const auto& q : pts) {
     // Running maximum: deformation and force cannot fall as pressure rises.
-    if (q.deformation_mm < dmax || q.force_n < fmax) ++adjustments_;
+    if (q.deformation_mm < dmax || q.force_n < fmax) {
+      ++adjustments_;
+    }
     dmax = std::max(dmax, std::max(q.deformation_mm, 0.0));
     fmax = std::max(fmax, std::max(q.force_n, 0.0));
     p_.push_back(q.pressure_kpa);
@@ -125,7 +141,9 @@ double GraspPlanner::max_deformation_mm() const { return d_.back(); }
 
 std::vector<GraspPrediction> GraspPlanner::knots() const {
   std::vector<GraspPrediction> out;
-  for (std::size_t i = 0; i < p_.size(); ++i) out.push_back({p_[i], d_[i], f_[i]});
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    out.push_back({p_[i], d_[i], f_[i]});
+  }
   return out;
 }
 

@@ -45,7 +45,9 @@ std::pair<double, double> local_slope(const std::vector<std::pair<double, double
     const double dx = pts[static_cast<std::size_t>(i)].first - x0;
     x(i, 0) = 1.0;
     x(i, 1) = dx;
-    if (cols == 3) x(i, 2) = dx * dx;
+    if (cols == 3) {
+      x(i, 2) = dx * dx;
+    }
   }
   // Weights of the slope coefficient: row 1 of the pseudo-inverse (via QR).
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(x);
@@ -72,8 +74,12 @@ void check_options(const SensingOptions& o) {
 StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& model,
                                  const SensingOptions& options) {
   check_options(options);
-  if (input.samples.empty()) throw InvalidArgument("EMPTY_SWEEP", "the sweep has no samples");
-  if (model.left.empty()) throw FailedPrecondition("NO_MODEL", "no SPA model for the left side");
+  if (input.samples.empty()) {
+    throw InvalidArgument("EMPTY_SWEEP", "the sweep has no samples");
+  }
+  if (model.left.empty()) {
+    throw FailedPrecondition("NO_MODEL", "no SPA model for the left side");
+  }
   const SpaModel& left = model.left;
   const SpaModel& right = model.right.empty() ? model.left : model.right;
   const bool per_side = options.source == DeflectionSource::kPerSide;
@@ -82,7 +88,9 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
     if (std::isfinite(g) && g < 0.0) {
       throw InvalidArgument("NEGATIVE_GAP", "gap " + num(g) + " mm is negative");
     }
-    if (std::isinf(g)) throw InvalidArgument("NON_FINITE", "gap must be finite");
+    if (std::isinf(g)) {
+      throw InvalidArgument("NON_FINITE", "gap must be finite");
+    }
   }
   const bool lg = std::isfinite(input.left_gap_mm), rg = std::isfinite(input.right_gap_mm);
   if (per_side ? !(lg && rg) : !(lg || rg)) {
@@ -199,7 +207,9 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
                                         : kNaN);
       st.left_force_n = l2;
       st.right_force_n = r2;
-      if (std::isfinite(l2) && std::isfinite(r2)) st.force_mismatch_n = std::fabs(l2 - r2);
+      if (std::isfinite(l2) && std::isfinite(r2)) {
+        st.force_mismatch_n = std::fabs(l2 - r2);
+      }
     }
     st.accepted = true;
     prof.steps.push_back(st);
@@ -230,7 +240,9 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
   std::size_t j = 0;
   for (std::size_t i = 0; i < prof.steps.size(); ++i) {
     const auto& st = prof.steps[i];
-    if (!st.accepted) continue;
+    if (!st.accepted) {
+      continue;
+    }
     Node n;
     n.p.pressure_kpa = st.pressure_kpa;
     n.p.deformation_mm = st.deformation_mm;
@@ -250,7 +262,9 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
   std::vector<double> k_local(nodes.size(), kNaN);
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     std::size_t m = i - 1;
-    while (nodes[m].p.deformation_mm >= nodes[i].p.deformation_mm) --m;  // node 0 is at 0 < d
+    while (nodes[m].p.deformation_mm >= nodes[i].p.deformation_mm) {
+      --m;  // node 0 is at 0 < d
+    }
     k_local[i] = (nodes[i].p.force_n - nodes[m].p.force_n) /
                  (nodes[i].p.deformation_mm - nodes[m].p.deformation_mm);
   }
@@ -261,7 +275,9 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const double x0 = nodes[i].p.deformation_mm;
     std::vector<std::size_t> idx(nodes.size());
-    for (std::size_t q = 0; q < idx.size(); ++q) idx[q] = q;
+    for (std::size_t q = 0; q < idx.size(); ++q) {
+      idx[q] = q;
+    }
     std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
       return std::fabs(nodes[a].p.deformation_mm - x0) < std::fabs(nodes[b].p.deformation_mm - x0);
     });
@@ -269,7 +285,9 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
     std::vector<double> sig;
     for (std::size_t q = 0; q < idx.size(); ++q) {
       const Node& n = nodes[idx[q]];
-      if (q >= 3 && std::fabs(n.p.deformation_mm - x0) > options.smoothing_half_width_mm) break;
+      if (q >= 3 && std::fabs(n.p.deformation_mm - x0) > options.smoothing_half_width_mm) {
+        break;
+      }
       pts.emplace_back(n.p.deformation_mm, n.p.force_n);
       const double along = (n.slope - k_local[idx[q]]) * n.defl_sigma;
       sig.push_back(idx[q] == 0 ? 0.0 : std::sqrt(n.force_sigma * n.force_sigma + along * along));

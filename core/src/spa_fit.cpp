@@ -51,7 +51,9 @@ std::pair<std::size_t, double> max_studentized(const std::vector<CalibrationPoin
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Eigen::Vector2d xi(pts[i].deflection_mm, 1.0);
     const double h = xi.dot(f.xtx_inv * xi);
-    if (h >= 1.0 - 1e-12) continue;
+    if (h >= 1.0 - 1e-12) {
+      continue;
+    }
     const double e = f.residual(static_cast<Eigen::Index>(i));
     const double s2 = (f.sse - e * e / (1.0 - h)) / (n - 3.0);
     double t = 0.0;
@@ -60,7 +62,9 @@ std::pair<std::size_t, double> max_studentized(const std::vector<CalibrationPoin
     } else if (std::fabs(e) > 1e-12) {
       t = std::numeric_limits<double>::infinity();  // all others on one line exactly
     }
-    if (t > best.second) best = {i, t};
+    if (t > best.second) {
+      best = {i, t};
+    }
   }
   return best;
 }
@@ -81,14 +85,20 @@ SpaLine fit_pressure(double pressure, std::vector<CalibrationPoint> pts, const F
       return p.deflection_mm != v.front().deflection_mm;
     });
   };
-  if (!distinct(pts)) throw too_few("all points share one deflection");
+  if (!distinct(pts)) {
+    throw too_few("all points share one deflection");
+  }
   LineFit f = fit_line(pts);
   while (static_cast<int>(pts.size()) > opt.min_points_per_pressure && pts.size() >= 4) {
     const auto [idx, t] = max_studentized(pts, f);
-    if (!(t > opt.outlier_t)) break;
+    if (!(t > opt.outlier_t)) {
+      break;
+    }
     auto rest = pts;
     rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(idx));
-    if (!distinct(rest)) break;
+    if (!distinct(rest)) {
+      break;
+    }
     const Eigen::Vector2d xi(pts[idx].deflection_mm, 1.0);
     RejectedPoint r{pts[idx], "OUTLIER",
                     "externally studentized residual " + num(std::round(t * 100) / 100) + " > " +
@@ -111,7 +121,9 @@ SpaLine fit_pressure(double pressure, std::vector<CalibrationPoint> pts, const F
   line.rmse_n = std::sqrt(f.sse / n);
   line.points_used = static_cast<int>(pts.size());
   double sum = 0.0;
-  for (const auto& p : pts) sum += p.deflection_mm;
+  for (const auto& p : pts) {
+    sum += p.deflection_mm;
+  }
   line.mean_deflection_mm = sum / n;
   return line;
 }
@@ -123,7 +135,9 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
     throw InvalidArgument("INVALID_OPTIONS",
                           "fit options need outlier_t > 0 and min_points_per_pressure >= 3");
   }
-  if (points.empty()) throw InvalidArgument("EMPTY_TABLE", "the calibration table is empty");
+  if (points.empty()) {
+    throw InvalidArgument("EMPTY_TABLE", "the calibration table is empty");
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
     const std::string where = "calibration point " + std::to_string(i + 1) + " (" +
@@ -133,8 +147,12 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
         !std::isfinite(p.force_n)) {
       throw InvalidArgument("NON_FINITE", where + " has a non-finite value");
     }
-    if (p.pressure_kpa < 0.0) throw InvalidArgument("NEGATIVE_PRESSURE", where + ": pressure < 0");
-    if (p.force_n < 0.0) throw InvalidArgument("NEGATIVE_FORCE", where + ": force < 0");
+    if (p.pressure_kpa < 0.0) {
+      throw InvalidArgument("NEGATIVE_PRESSURE", where + ": pressure < 0");
+    }
+    if (p.force_n < 0.0) {
+      throw InvalidArgument("NEGATIVE_FORCE", where + ": force < 0");
+    }
     if (p.deflection_mm < 0.0 || p.deflection_mm > SpaModel::kMaxDeflectionMm) {
       throw InvalidArgument("DEFLECTION_OUT_OF_RANGE", where + ": deflection outside 0..10 mm");
     }
@@ -142,8 +160,12 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
   // Canonical order, so that the result does not depend on the input order.
   std::vector<CalibrationPoint> sorted = points;
   std::sort(sorted.begin(), sorted.end(), [](const CalibrationPoint& a, const CalibrationPoint& b) {
-    if (a.pressure_kpa != b.pressure_kpa) return a.pressure_kpa < b.pressure_kpa;
-    if (a.deflection_mm != b.deflection_mm) return a.deflection_mm < b.deflection_mm;
+    if (a.pressure_kpa != b.pressure_kpa) {
+      return a.pressure_kpa < b.pressure_kpa;
+    }
+    if (a.deflection_mm != b.deflection_mm) {
+      return a.deflection_mm < b.deflection_mm;
+    }
     return a.force_n < b.force_n;
   });
   FitResult result;
@@ -174,13 +196,21 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
 
 std::vector<CalibrationPoint> parse_calibration_csv(const std::string& text) {
   const auto lines = detail::content_lines(text);
-  if (lines.empty()) throw InvalidArgument("EMPTY_TABLE", "the calibration text has no header");
+  if (lines.empty()) {
+    throw InvalidArgument("EMPTY_TABLE", "the calibration text has no header");
+  }
   const auto header = detail::split_fields(lines[0].text);
   int col_d = -1, col_p = -1, col_f = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == "delta_s_mm") col_d = static_cast<int>(i);
-    if (header[i] == "pressure_kpa") col_p = static_cast<int>(i);
-    if (header[i] == "force_n") col_f = static_cast<int>(i);
+    if (header[i] == "delta_s_mm") {
+      col_d = static_cast<int>(i);
+    }
+    if (header[i] == "pressure_kpa") {
+      col_p = static_cast<int>(i);
+    }
+    if (header[i] == "force_n") {
+      col_f = static_cast<int>(i);
+    }
   }
   if (col_d < 0 || col_p < 0 || col_f < 0) {
     throw InvalidArgument("BAD_HEADER", "line " + std::to_string(lines[0].number) +
@@ -199,7 +229,9 @@ std::vector<CalibrationPoint> parse_calibration_csv(const std::string& text) {
                    detail::parse_number(f[static_cast<std::size_t>(col_p)], n, "pressure_kpa"),
                    detail::parse_number(f[static_cast<std::size_t>(col_f)], n, "force_n")});
   }
-  if (out.empty()) throw InvalidArgument("EMPTY_TABLE", "the calibration table has no rows");
+  if (out.empty()) {
+    throw InvalidArgument("EMPTY_TABLE", "the calibration table has no rows");
+  }
   return out;
 }
 

@@ -20,7 +20,9 @@ void require_finite(double v, const char* what) {
 }
 
 void require_model(const SpaModel& m) {
-  if (m.empty()) throw FailedPrecondition("NO_MODEL", "the SPA model has no calibrated lines");
+  if (m.empty()) {
+    throw FailedPrecondition("NO_MODEL", "the SPA model has no calibrated lines");
+  }
 }
 
 void check_deflection(double deflection_mm) {
@@ -43,7 +45,9 @@ const char* kHeader =
 
 SpaModel::SpaModel(std::vector<SpaLine> lines, std::string name)
     : lines_(std::move(lines)), name_(std::move(name)) {
-  if (lines_.empty()) throw InvalidArgument("EMPTY_MODEL", "an SPA model needs at least one line");
+  if (lines_.empty()) {
+    throw InvalidArgument("EMPTY_MODEL", "an SPA model needs at least one line");
+  }
   for (const auto& l : lines_) {
     const double vals[] = {l.pressure_kpa,        l.slope_n_per_mm,   l.intercept_n,
                            l.slope_ci95_n_per_mm, l.intercept_ci95_n, l.rmse_n,
@@ -97,7 +101,9 @@ SpaLine SpaModel::line_at(double pressure_kpa) const {
   }
   auto it = std::lower_bound(lines_.begin(), lines_.end(), pressure_kpa,
                              [](const SpaLine& l, double p) { return l.pressure_kpa < p; });
-  if (it->pressure_kpa == pressure_kpa) return *it;
+  if (it->pressure_kpa == pressure_kpa) {
+    return *it;
+  }
   const SpaLine& b = *it;
   const SpaLine& a = *(it - 1);
   const double t = (pressure_kpa - a.pressure_kpa) / (b.pressure_kpa - a.pressure_kpa);
@@ -160,7 +166,9 @@ double SpaModel::pressure_kpa(double deflection_mm, double force_n) const {
     f[i] = lines_[i].slope_n_per_mm * deflection_mm + lines_[i].intercept_n;
   }
   for (std::size_t i = 0; i < f.size(); ++i) {
-    if (f[i] == force_n) return lines_[i].pressure_kpa;
+    if (f[i] == force_n) {
+      return lines_[i].pressure_kpa;
+    }
     if (i + 1 < f.size() && (force_n - f[i]) * (force_n - f[i + 1]) < 0.0) {
       const double t = (force_n - f[i]) / (f[i + 1] - f[i]);
       return lerp(lines_[i].pressure_kpa, lines_[i + 1].pressure_kpa, t);
@@ -176,8 +184,12 @@ double SpaModel::pressure_kpa(double deflection_mm, double force_n) const {
 
 double SpaModel::free_deflection_mm(double pressure_kpa) const {
   const SpaLine l = line_at(pressure_kpa);
-  if (l.intercept_n <= 0.0) return 0.0;
-  if (l.slope_n_per_mm >= 0.0) return kMaxDeflectionMm;
+  if (l.intercept_n <= 0.0) {
+    return 0.0;
+  }
+  if (l.slope_n_per_mm >= 0.0) {
+    return kMaxDeflectionMm;
+  }
   return std::clamp(-l.intercept_n / l.slope_n_per_mm, 0.0, kMaxDeflectionMm);
 }
 
@@ -203,7 +215,9 @@ SpaModel SpaModel::from_text(const std::string& text) {
   // The magic line is a comment for the CSV reader, so look for it in the raw text first.
   const auto first_nl = text.find('\n');
   std::string first = text.substr(0, first_nl);
-  if (!first.empty() && first.back() == '\r') first.pop_back();
+  if (!first.empty() && first.back() == '\r') {
+    first.pop_back();
+  }
   if (first != kMagic) {
     throw InvalidArgument("BAD_MODEL_TEXT",
                           std::string("line 1: expected '") + kMagic + "', got '" + first + "'");

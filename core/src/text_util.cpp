@@ -12,7 +12,9 @@ namespace {
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return {};
+  if (first == std::string::npos) {
+    return {};
+  }
   const auto last = s.find_last_not_of(" \t\r");
   return s.substr(first, last - first + 1);
 }
@@ -29,8 +31,12 @@ std::vector<TextLine> content_lines(const std::string& text) {
         text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     ++number;
     const std::string line = trim(raw);
-    if (!line.empty() && line[0] != '#') out.push_back({number, line});
-    if (end == std::string::npos) break;
+    if (!line.empty() && line[0] != '#') {
+      out.push_back({number, line});
+    }
+    if (end == std::string::npos) {
+      break;
+    }
     pos = end + 1;
   }
   return out;
@@ -43,7 +49,9 @@ std::vector<std::string> split_fields(const std::string& line) {
     const auto comma = line.find(',', pos);
     out.push_back(
         trim(line.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos)));
-    if (comma == std::string::npos) break;
+    if (comma == std::string::npos) {
+      break;
+    }
     pos = comma + 1;
   }
   return out;
@@ -53,7 +61,9 @@ double parse_number(const std::string& field, int line_number, const std::string
   double value = 0.0;
   const char* begin = field.data();
   const char* end = field.data() + field.size();
-  if (!field.empty() && field[0] == '+') ++begin;
+  if (!field.empty() && field[0] == '+') {
+    ++begin;
+  }
   const auto res = std::from_chars(begin, end, value);
   if (field.empty() || res.ec != std::errc() || res.ptr != end) {
     throw InvalidArgument("PARSE_ERROR", "line " + std::to_string(line_number) + ": " + what +
