@@ -54,7 +54,9 @@ double settle_at(Driver& driver, double p, const SettleRule& rule, const CancelF
                  double* settle_time_s) {
   using detail::kp;
   if (Status s = driver.set_pressure_kpa(p); !s.ok) {
-    if (s.reason == "PRESSURE_OUT_OF_LIMITS") throw InvalidArgument(s.reason, s.detail);
+    if (s.reason == "PRESSURE_OUT_OF_LIMITS" || s.reason == "PRESSURE_NOT_RECORDED") {
+      throw InvalidArgument(s.reason, s.detail);  // the caller's plan, not the device
+    }
     throw Unavailable(s.reason, "commanding " + kp(p) + " failed: " + s.detail);
   }
   const int64_t start = driver.now_ns();

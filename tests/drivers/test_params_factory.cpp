@@ -4,6 +4,9 @@
 #include "spg/core/error.hpp"
 #include "spg/drivers/factory.hpp"
 #include "spg/drivers/mock.hpp"
+#include "spg/vision/calibration.hpp"
+
+#include <fstream>
 
 using namespace spg;
 using namespace spg::drivers;
@@ -91,4 +94,41 @@ TEST(Factory, LimitParametersNarrowTheRange) {
   EXPECT_DOUBLE_EQ(w->limits().max_kpa, 100.0);
   EXPECT_EQ(reason_of([&] { make_driver("mock", {{"limit_min_kpa", "70"}, {"limit_max_kpa", "60"}}); }),
             "INVALID_PARAMETER");
+}
+
+TEST(Factory, MockReadsItsModelAndCalibrationFiles) {
+  const std::string dir = testing::TempDir();
+  std::vector<SpaLine> lines = default_srt_m3064_model().lines();
+  for (SpaLine& l : lines) l.intercept_n *= 0.5;
+  {
+    std::ofstream(dir + "/half_model.txt") << SpaModel(lines, "half").to_text();
+    std::ofstream(dir + "/cal.yaml") << vision::calibration_to_string(vision::study_calibration());
+  }
+  auto d = make_driver("mock", {{"model_file", dir + "/half_model.txt"},
+                                {"calibration_file", dir + "/cal.yaml"},
+                                {"clock", "stepped"}});
+  ASSERT_TRUE(d->configure().ok);
+  auto* mock = dynamic_cast<MockDriver*>(d.get());
+  ASSERT_NE(mock, nullptr);
+  EXPECT_NEAR(mock->model().line_at(100).intercept_n,
+              0.5 * default_srt_m3064_model().line_at(100).intercept_n, 1e-6);
+  EXPECT_EQ(mock->config().clock, MockClockMode::kStepped);
+  // An unreadable file is a configure() failure with its reason, not a crash.
+  auto bad = make_driver("mock", {{"model_file", dir + "/nope.txt"}});
+  Status s = bad->configure();
+  EXPECT_EQ(s.reason, "MODEL_FILE_UNREADABLE");
+  EXPECT_EQ(bad->state(), DriverState::kUnconfigured);
+}
+
+TEST(Frames, StampsFollowTheDriverClock) {
+  auto d = make_driver("mock", {{"clock", "stepped"}, {"time_scale", "100"}});
+  ASSERT_TRUE(d->configure().ok);
+  ASSERT_TRUE(d->activate().ok);
+  Result<Frame> a = d->capture();
+  d->sleep_for_s(0.25);
+  Result<Frame> b = d->capture();
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_TRUE(a.value.observation.has_value());
+  EXPECT_EQ(b.value.stamp_ns - a.value.stamp_ns, 250000000);  // stepped clock: exactly 0.25 s
+  EXPECT_LE(b.value.stamp_ns, d->now_ns());
 }

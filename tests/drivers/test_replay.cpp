@@ -6,6 +6,7 @@
 #include "spg/core/error.hpp"
 #include "spg/drivers/factory.hpp"
 #include "spg/drivers/replay.hpp"
+#include "spg/drivers/sweep.hpp"
 #include "spg/vision/calibration.hpp"
 
 using namespace spg;
@@ -88,4 +89,28 @@ TEST(ReplayDriver, AnswersRecordedStepsAndNamesThemForOthers) {
   ASSERT_TRUE(d->vent().ok);
   EXPECT_DOUBLE_EQ(d->read_pressure_kpa().value, 0.0);
   EXPECT_DOUBLE_EQ(d->capture().value.observation->left_tip.cam1.u, 576.9);
+}
+
+TEST(ReplayDriver, SweepOverAnUnrecordedPressureNamesTheRecordedOnes) {
+  const std::string rec = write_file("replay_unit2.csv", kRecording);
+  const std::string cal =
+      write_file("replay_unit2_cal.yaml", vision::calibration_to_string(vision::study_calibration()));
+  auto d = make_driver("replay", {{"recording", rec}, {"calibration_file", cal},
+                                  {"object_width_mm", "20.9"}});
+  ASSERT_TRUE(d->configure().ok);
+  ASSERT_TRUE(d->activate().ok);
+  const vision::StereoPipeline pipeline(*d->calibration());
+  SweepPlan plan;
+  plan.pressures_kpa = {10, 15};
+  std::string reason, message;
+  try {
+    run_sweep(*d, pipeline, plan, [] { return false; });
+  } catch (const spg::InvalidArgument& e) {
+    reason = e.reason();
+    message = e.what();
+  }
+  std::cout << "  " << reason << ": " << message << "\n";
+  EXPECT_EQ(reason, "PRESSURE_NOT_RECORDED");
+  EXPECT_NE(message.find("0, 10, 20"), std::string::npos) << message;
+  EXPECT_DOUBLE_EQ(d->read_pressure_kpa().value, 0.0);  // vented
 }

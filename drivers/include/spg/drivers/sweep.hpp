@@ -4,7 +4,8 @@
 //
 // Both vent on completion, on cancel and on every error. Failures are exceptions from
 // spg/core/error.hpp with stable reasons:
-//   InvalidArgument    "INVALID_PLAN", "PRESSURE_OUT_OF_LIMITS" (a planned pressure beyond limits)
+//   InvalidArgument    "INVALID_PLAN", "PRESSURE_OUT_OF_LIMITS" (a planned pressure beyond limits),
+//                      "PRESSURE_NOT_RECORDED" (replay: names the recorded pressures)
 //   FailedPrecondition "NOT_ACTIVE", "NO_CAMERA", "NO_RIG", "REST_FRAME_INVALID", "GAP_UNKNOWN"
 //   Unavailable        "SETTLE_TIMEOUT", "PRESSURE_SENSOR_STUCK", "PRESSURE_SAG", "RIG_STALLED",
 //                      "CAMERA_LOST" or any other driver reason (the message names the pressure)
