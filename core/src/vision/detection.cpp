@@ -71,7 +71,8 @@ bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward
   const int half = 4;  // profile from 4 px inside (black border) to 4 px outside (white plate)
   std::vector<cv::Point2d> pts;
   pts.reserve(samples);
-  double light_sum = 0;
+  std::vector<double> lights;
+  lights.reserve(samples);
   for (int i = 0; i < samples; ++i) {
     const double f = 0.15 + 0.7 * (i + 0.5) / samples;
     const cv::Point2d c = a + f * ab;
@@ -89,10 +90,11 @@ bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward
     const double offset = half + 0.5 - sum;
     if (std::abs(offset) > half - 1) continue;
     pts.push_back(c + offset * n);
-    light_sum += light;
+    lights.push_back(light);
   }
   if (static_cast<int>(pts.size()) < samples / 2) return false;
-  *light_level = light_sum / static_cast<double>(pts.size());
+  std::nth_element(lights.begin(), lights.begin() + lights.size() / 2, lights.end());
+  *light_level = lights[lights.size() / 2];  // median: robust to noise and to a stray profile
   cv::Vec4d l;
   cv::fitLine(pts, l, cv::DIST_L2, 0, 1e-6, 1e-6);
   out->d = {l[0], l[1]};
@@ -137,10 +139,10 @@ MarkerFound refine(const cv::Mat& g, const std::vector<cv::Point2f>& c, double s
   // The white plate must surround the marker on all four sides: a darker side means something
   // (the object) covers the plate there and may cover the border too.
   const double lmin = *std::min_element(light, light + 4), lmax = *std::max_element(light, light + 4);
-  if (lmin < 0.8 * lmax) {
+  if (lmin < 0.7 * lmax) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "plate around the marker not uniform: side brightness %.0f vs "
-                  "%.0f (min/max must be >= 0.8)", lmin, lmax);
+                  "%.0f (min/max must be >= 0.7)", lmin, lmax);
     m.reason = kTipOccluded;
     m.detail = buf;
     return m;
