@@ -131,11 +131,10 @@ void finish_view(cv::Mat& img, const cv::Matx33d& K, const cv::Mat& D, const Ren
   }
   if (o.blur_sigma > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), o.blur_sigma);
   if (o.noise_sigma > 0) {
-    cv::Mat f, n(img.size(), CV_32FC3);
-    img.convertTo(f, CV_32F);
+    cv::Mat n(img.size(), CV_16SC3), out;  // rounded Gaussian noise, saturated sum
     rng.fill(n, cv::RNG::NORMAL, 0.0, o.noise_sigma);
-    f += n;
-    f.convertTo(img, CV_8U);
+    cv::add(img, n, out, cv::noArray(), CV_8U);
+    img = out;
   }
 }
 

@@ -51,7 +51,8 @@ struct FrameMeasurement {
   cv::Vec3d left_tip_mm{kNaN, kNaN, kNaN};
   cv::Vec3d right_tip_mm{kNaN, kNaN, kNaN};
   double tip_distance_mm = kNaN;
-  double epipolar_error_px[2] = {kNaN, kNaN};      ///< left, right tip
+  /// Left, right tip (image path: of the marker centres that the tips are derived from).
+  double epipolar_error_px[2] = {kNaN, kNaN};
   double reprojection_error_px[2] = {kNaN, kNaN};  ///< left, right tip
   bool has_object = false;
   /// Why the object's edges are absent on a valid frame (tips still usable): empty when found
