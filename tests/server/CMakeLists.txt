@@ -10,3 +10,7 @@ target_link_libraries(test_server_service PRIVATE spg_server GTest::gtest_main s
 target_compile_definitions(test_server_service PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
 gtest_discover_tests(test_server_service PROPERTIES LABELS integration RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 60)
+
+# The spgd binary as a process (configuration errors, address file, SIGTERM).
+add_test(NAME spgd_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spgd_cli_test.sh $<TARGET_FILE:spgd>)
+set_tests_properties(spgd_cli PROPERTIES LABELS integration TIMEOUT 120)

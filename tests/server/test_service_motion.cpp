@@ -169,3 +169,41 @@ TEST_F(ServiceTest, StoredDataSurvivesARestart) {
 
 }  // namespace
 }  // namespace spg::server::testing
+
+namespace spg::server::testing {
+namespace {
+
+TEST_F(ServiceTest, ClosedLoopGraspReachesTheForceInTheMocksTruth) {
+  sense_ok();
+  v1::GraspRequest g;
+  g.set_target_force_n(1.0);
+  g.set_closed_loop(true);
+  v1::GraspResponse r;
+  auto c = ctx();
+  const grpc::Status s = stub_->Grasp(c.get(), g, &r);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(r.outcome(), v1::GRASP_OUTCOME_CONVERGED);
+  EXPECT_GE(r.iterations_size(), 1);
+  const auto truth = state().mock_truth();
+  EXPECT_NEAR(0.5 * (truth.left_force_n() + truth.right_force_n()), 1.0, 0.05);
+  EXPECT_NEAR(r.measured_force_n(), 1.0, 0.05);
+}
+
+TEST_F(ServiceTest, OpenLoopGraspByDeformationIsNearTheTruth) {
+  sense_ok();
+  v1::GraspRequest g;
+  g.set_target_deformation_mm(2.0);
+  v1::GraspResponse r;
+  auto c = ctx();
+  const grpc::Status s = stub_->Grasp(c.get(), g, &r);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(r.outcome(), v1::GRASP_OUTCOME_APPLIED);
+  EXPECT_NEAR(r.plan().predicted_deformation_mm(), 2.0, 1e-6);
+  const auto truth = state().mock_truth();
+  // The study's open-loop accuracy for deformation: within 0.5 mm.
+  EXPECT_NEAR(0.5 * (truth.left_deformation_mm() + truth.right_deformation_mm()), 2.0, 0.5);
+  EXPECT_NEAR(r.measured_deformation_mm(), 2.0, 0.5);
+}
+
+}  // namespace
+}  // namespace spg::server::testing

@@ -2,6 +2,7 @@
 
 #include "controller_impl.hpp"
 #include "spg/core/classify.hpp"
+#include "spg/drivers/mock.hpp"
 #include "spg/server/convert.hpp"
 #include "validate.hpp"
 
@@ -89,6 +90,22 @@ v1::GripperState Controller::state() const {
   }
   if (driver_state == drivers::DriverState::kError)
     s.set_last_error("[" + driver_.error_reason() + "] " + driver_.error_detail());
+  if (const auto* mock = dynamic_cast<const drivers::MockDriver*>(&driver_)) {
+    const drivers::MockTruth t = mock->truth();
+    auto* m = s.mutable_mock_truth();
+    m->set_true_pressure_kpa(t.true_pressure_kpa);
+    m->set_left_deflection_mm(t.left.deflection_mm);
+    m->set_right_deflection_mm(t.right.deflection_mm);
+    m->set_left_force_n(t.left.force_n);
+    m->set_right_force_n(t.right.force_n);
+    m->set_left_deformation_mm(t.left.deformation_mm);
+    m->set_right_deformation_mm(t.right.deformation_mm);
+    m->set_left_touching(t.left.touching);
+    m->set_right_touching(t.right.touching);
+    m->set_object_width_mm(t.object_width_mm);
+    m->set_left_gap_mm(t.left.gap_mm);
+    m->set_right_gap_mm(t.right.gap_mm);
+  }
   s.set_step_index(snap.step_index);
   s.set_step_count(snap.step_count);
   set_time(s.mutable_time(), now_unix_ms());

@@ -88,10 +88,13 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.config = std::move(config);
   const DaemonConfig& cfg = d.config;
+  try {  // parameters first: a bad configuration must not touch the storage
+    d.driver = drivers::make_driver(cfg.driver_kind, driver_params(cfg));
+  } catch (const InvalidArgument& e) {
+    throw ConfigError(e.reason() == "UNKNOWN_DRIVER" ? "driver.kind" : "driver", e.what());
+  }
   d.storage = std::make_unique<Storage>(cfg.storage_path);
   seed(*d.storage, cfg);
-
-  d.driver = drivers::make_driver(cfg.driver_kind, driver_params(cfg));
   check(d.driver->configure(), "configure");
   check(d.driver->narrow_pressure_limits(cfg.safety.min_pressure_kpa, cfg.safety.max_pressure_kpa),
         "pressure limits");

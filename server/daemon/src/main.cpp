@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
     }
     spdlog::info("received {}", sig == SIGTERM ? "SIGTERM" : "SIGINT");
     daemon.shutdown();
+  } catch (const spg::server::ConfigError& e) {
+    spdlog::critical("bad configuration: {}", e.what());
+    std::cerr << "spgd: bad configuration " << config_path << ": " << e.what() << "\n";
+    return 2;
   } catch (const spg::Error& e) {
     spdlog::critical("spgd cannot start: [{}] {}", e.reason(), e.what());
     std::cerr << "spgd: cannot start: [" << e.reason() << "] " << e.what() << "\n";

@@ -12,8 +12,9 @@ namespace spg::server {
 class Daemon {
  public:
   /// Opens the storage (seeding it on first start), builds, configures and activates the driver,
-  /// starts telemetry (failures are logged, not fatal) and the gRPC server. Throws spg::Error
-  /// (InvalidArgument for driver parameters, Unavailable for storage/driver/listen failures).
+  /// starts telemetry (failures are logged, not fatal) and the gRPC server. Throws ConfigError
+  /// for driver parameters the driver refuses (before the storage is opened) and spg::Error
+  /// (Unavailable) for storage, driver or listen failures.
   explicit Daemon(DaemonConfig config);
   ~Daemon();  ///< shuts down if still running
   Daemon(const Daemon&) = delete;
