@@ -9,10 +9,14 @@ namespace spg::drivers {
 
 const char* to_string(DriverState state) {
   switch (state) {
-    case DriverState::kUnconfigured: return "UNCONFIGURED";
-    case DriverState::kInactive: return "INACTIVE";
-    case DriverState::kActive: return "ACTIVE";
-    case DriverState::kError: return "ERROR";
+    case DriverState::kUnconfigured:
+      return "UNCONFIGURED";
+    case DriverState::kInactive:
+      return "INACTIVE";
+    case DriverState::kActive:
+      return "ACTIVE";
+    case DriverState::kError:
+      return "ERROR";
   }
   return "UNKNOWN";
 }
@@ -42,26 +46,34 @@ Status Driver::configure() {
 
 Status Driver::activate() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (state_ == DriverState::kActive) return Status::success();
+  if (state_ == DriverState::kActive) {
+    return Status::success();
+  }
   if (state_ != DriverState::kInactive) {
     return Status::failure("INVALID_TRANSITION",
                            std::string("activate() from state ") + to_string(state_));
   }
   Status s = do_activate();
-  if (s.ok && state_ == DriverState::kInactive) state_ = DriverState::kActive;
+  if (s.ok && state_ == DriverState::kInactive) {
+    state_ = DriverState::kActive;
+  }
   return s;
 }
 
 Status Driver::deactivate() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (state_ == DriverState::kInactive) return Status::success();
+  if (state_ == DriverState::kInactive) {
+    return Status::success();
+  }
   if (state_ != DriverState::kActive) {
     return Status::failure("INVALID_TRANSITION",
                            std::string("deactivate() from state ") + to_string(state_));
   }
   Status v = do_vent();
   Status s = do_deactivate();
-  if (state_ == DriverState::kActive) state_ = DriverState::kInactive;
+  if (state_ == DriverState::kActive) {
+    state_ = DriverState::kInactive;
+  }
   return v.ok ? s : v;
 }
 
@@ -105,14 +117,20 @@ Status Driver::narrow_pressure_limits(double min_kpa, double max_kpa) {
 
 PressureLimits Driver::limits() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (limits_) return *limits_;
+  if (limits_) {
+    return *limits_;
+  }
   const Capabilities caps = capabilities();
   return {caps.min_pressure_kpa, caps.max_pressure_kpa};
 }
 
 Status Driver::check_active_locked() const {
-  if (state_ == DriverState::kActive) return Status::success();
-  if (state_ == DriverState::kError) return Status::failure(error_reason_, error_detail_);
+  if (state_ == DriverState::kActive) {
+    return Status::success();
+  }
+  if (state_ == DriverState::kError) {
+    return Status::failure(error_reason_, error_detail_);
+  }
   return Status::failure("NOT_ACTIVE", std::string("driver is ") + to_string(state_));
 }
 
@@ -133,25 +151,33 @@ Status Driver::set_pressure_kpa(double pressure_kpa) {
                            "pressure " + num(pressure_kpa) + " kPa is outside the limits [" +
                                num(lim.min_kpa) + ", " + num(lim.max_kpa) + "] kPa");
   }
-  if (Status s = check_active_locked(); !s.ok) return s;
+  if (Status s = check_active_locked(); !s.ok) {
+    return s;
+  }
   return do_set_pressure_kpa(pressure_kpa);
 }
 
 Result<double> Driver::read_pressure_kpa() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (Status s = check_active_locked(); !s.ok) return Result<double>::failure(s);
+  if (Status s = check_active_locked(); !s.ok) {
+    return Result<double>::failure(s);
+  }
   return do_read_pressure_kpa();
 }
 
 Status Driver::vent() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (state_ == DriverState::kUnconfigured) return Status::success();  // nothing opened
+  if (state_ == DriverState::kUnconfigured) {
+    return Status::success();  // nothing opened
+  }
   return do_vent();
 }
 
 Result<Frame> Driver::capture() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (Status s = check_active_locked(); !s.ok) return Result<Frame>::failure(s);
+  if (Status s = check_active_locked(); !s.ok) {
+    return Result<Frame>::failure(s);
+  }
   return do_capture();
 }
 
@@ -160,13 +186,17 @@ Status Driver::rig_move_to_mm(double deflection_mm) {
   if (!std::isfinite(deflection_mm)) {
     return Status::failure("RIG_OUT_OF_RANGE", "deflection is not a finite number");
   }
-  if (Status s = check_active_locked(); !s.ok) return s;
+  if (Status s = check_active_locked(); !s.ok) {
+    return s;
+  }
   return do_rig_move_to_mm(deflection_mm);
 }
 
 Result<double> Driver::rig_read_force_n() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (Status s = check_active_locked(); !s.ok) return Result<double>::failure(s);
+  if (Status s = check_active_locked(); !s.ok) {
+    return Result<double>::failure(s);
+  }
   return do_rig_read_force_n();
 }
 
@@ -177,7 +207,9 @@ int64_t Driver::now_ns() const {
 }
 
 void Driver::sleep_for_s(double seconds) const {
-  if (seconds > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  if (seconds > 0.0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  }
 }
 
 Status Driver::fail(std::string reason, std::string detail) {

@@ -33,9 +33,10 @@ std::unique_ptr<Driver> make_driver(const std::string& kind, const DriverParams&
     driver = std::make_unique<ReplayDriver>(ReplayConfig::from_params(own));
   } else {
     std::string known;
-    for (const auto& k : known_driver_kinds()) known += (known.empty() ? "" : ", ") + k;
-    throw InvalidArgument("UNKNOWN_DRIVER",
-                          "unknown driver kind '" + kind + "'; known: " + known);
+    for (const auto& k : known_driver_kinds()) {
+      known += (known.empty() ? "" : ", ") + k;
+    }
+    throw InvalidArgument("UNKNOWN_DRIVER", "unknown driver kind '" + kind + "'; known: " + known);
   }
   const PressureLimits caps = driver->limits();
   const double lo = params.get_double("limit_min_kpa", caps.min_kpa);
@@ -45,8 +46,8 @@ std::unique_ptr<Driver> make_driver(const std::string& kind, const DriverParams&
                           "parameter 'limit_min_kpa' is above 'limit_max_kpa'");
   }
   if (Status s = driver->narrow_pressure_limits(lo, hi); !s.ok) {
-    throw InvalidArgument("INVALID_PARAMETER", "parameters 'limit_min_kpa'/'limit_max_kpa': " +
-                                                   s.detail);
+    throw InvalidArgument("INVALID_PARAMETER",
+                          "parameters 'limit_min_kpa'/'limit_max_kpa': " + s.detail);
   }
   return driver;
 }

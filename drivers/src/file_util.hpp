@@ -9,7 +9,9 @@ namespace spg::drivers {
 /// Reads a whole file; false if it cannot be opened.
 inline bool read_text_file(const std::string& path, std::string& out) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
+  if (!in) {
+    return false;
+  }
   std::ostringstream s;
   s << in.rdbuf();
   out = s.str();

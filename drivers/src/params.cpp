@@ -15,20 +15,25 @@ namespace {
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
-  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+  for (const auto& i : items) {
+    out += (out.empty() ? "" : ", ") + i;
+  }
   return out;
 }
 
 [[noreturn]] void invalid(const std::string& key, const std::string& value,
                           const std::string& why) {
-  throw InvalidArgument("INVALID_PARAMETER",
-                        "parameter '" + key + "' = '" + value + "': " + why);
+  throw InvalidArgument("INVALID_PARAMETER", "parameter '" + key + "' = '" + value + "': " + why);
 }
 
 std::string trim(const std::string& s) {
   size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) {
+    ++b;
+  }
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) {
+    --e;
+  }
   return s.substr(b, e - b);
 }
 
@@ -50,7 +55,9 @@ std::string DriverParams::require_string(const std::string& key) const {
 double DriverParams::get_double(const std::string& key, double fallback, double min,
                                 double max) const {
   auto it = values_.find(key);
-  if (it == values_.end()) return fallback;
+  if (it == values_.end()) {
+    return fallback;
+  }
   const std::string text = trim(it->second);
   errno = 0;
   char* end = nullptr;
@@ -68,7 +75,9 @@ double DriverParams::get_double(const std::string& key, double fallback, double 
 
 long DriverParams::get_int(const std::string& key, long fallback, long min, long max) const {
   auto it = values_.find(key);
-  if (it == values_.end()) return fallback;
+  if (it == values_.end()) {
+    return fallback;
+  }
   const std::string text = trim(it->second);
   errno = 0;
   char* end = nullptr;
@@ -84,20 +93,28 @@ long DriverParams::get_int(const std::string& key, long fallback, long min, long
 
 bool DriverParams::get_bool(const std::string& key, bool fallback) const {
   auto it = values_.find(key);
-  if (it == values_.end()) return fallback;
+  if (it == values_.end()) {
+    return fallback;
+  }
   std::string t = trim(it->second);
   std::transform(t.begin(), t.end(), t.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (t == "true" || t == "1" || t == "yes" || t == "on") return true;
-  if (t == "false" || t == "0" || t == "no" || t == "off") return false;
+  if (t == "true" || t == "1" || t == "yes" || t == "on") {
+    return true;
+  }
+  if (t == "false" || t == "0" || t == "no" || t == "off") {
+    return false;
+  }
   invalid(key, it->second, "not a boolean (true/false)");
 }
 
 std::string DriverParams::get_choice(const std::string& key, const std::string& fallback,
                                      const std::vector<std::string>& choices) const {
   auto it = values_.find(key);
-  if (it == values_.end()) return fallback;
-  const std::string t = trim(it->second);
+  if (it == values_.end()) {
+    return fallback;
+  }
+  std::string t = trim(it->second);
   if (std::find(choices.begin(), choices.end(), t) == choices.end()) {
     invalid(key, it->second, "expected one of: " + join(choices));
   }
@@ -109,8 +126,8 @@ void DriverParams::check_known(const std::string& driver_kind,
   for (const auto& kv : values_) {
     if (std::find(known.begin(), known.end(), kv.first) == known.end()) {
       throw InvalidArgument("UNKNOWN_PARAMETER", "unknown parameter '" + kv.first + "' for the " +
-                                                     driver_kind + " driver; known: " +
-                                                     join(known));
+                                                     driver_kind +
+                                                     " driver; known: " + join(known));
     }
   }
 }

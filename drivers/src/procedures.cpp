@@ -12,7 +12,9 @@ namespace detail {
 std::string kp(double pressure_kpa) { return format_double(pressure_kpa, 6) + " kPa"; }
 
 void check_cancel(const CancelFn& cancelled, const std::string& where) {
-  if (cancelled && cancelled()) throw Cancelled("CANCELLED", "cancelled " + where);
+  if (cancelled && cancelled()) {
+    throw Cancelled("CANCELLED", "cancelled " + where);
+  }
 }
 
 void check_rule(const SettleRule& r) {
@@ -29,10 +31,10 @@ void check_pressures(const Driver& driver, const std::vector<double>& pressures_
   const PressureLimits lim = driver.limits();
   for (double p : pressures_kpa) {
     if (!std::isfinite(p) || p < lim.min_kpa || p > lim.max_kpa) {
-      throw InvalidArgument("PRESSURE_OUT_OF_LIMITS",
-                            "planned pressure " + kp(p) + " is outside the limits [" +
-                                format_double(lim.min_kpa) + ", " + format_double(lim.max_kpa) +
-                                "] kPa");
+      throw InvalidArgument("PRESSURE_OUT_OF_LIMITS", "planned pressure " + kp(p) +
+                                                          " is outside the limits [" +
+                                                          format_double(lim.min_kpa) + ", " +
+                                                          format_double(lim.max_kpa) + "] kPa");
     }
   }
 }
@@ -40,8 +42,8 @@ void check_pressures(const Driver& driver, const std::vector<double>& pressures_
 void check_active(const Driver& driver) {
   const DriverState s = driver.state();
   if (s == DriverState::kError) {
-    throw Unavailable(driver.error_reason(), driver.kind() + " driver is in error: " +
-                                                 driver.error_detail());
+    throw Unavailable(driver.error_reason(),
+                      driver.kind() + " driver is in error: " + driver.error_detail());
   }
   if (s != DriverState::kActive) {
     throw FailedPrecondition("NOT_ACTIVE", driver.kind() + " driver is " + to_string(s));
@@ -68,18 +70,22 @@ double settle_at(Driver& driver, double p, const SettleRule& rule, const CancelF
     detail::check_cancel(cancelled, "while settling at " + kp(p));
     Result<double> r = driver.read_pressure_kpa();
     if (!r.ok()) {
-      throw Unavailable(r.status.reason, "reading the pressure at " + kp(p) + " failed: " +
-                                             r.status.detail);
+      throw Unavailable(r.status.reason,
+                        "reading the pressure at " + kp(p) + " failed: " + r.status.detail);
     }
     const double v = r.value;
     last = v;
-    if (reads++ == 0) first = v;
+    if (reads++ == 0) {
+      first = v;
+    }
     identical = (v == first) ? identical + 1 : 0;
     if (std::abs(v - p) <= tol) {
       reached = true;
       sum += v;
       if (++in_band >= rule.consecutive_reads) {
-        if (settle_time_s) *settle_time_s = static_cast<double>(driver.now_ns() - start) * 1e-9;
+        if (settle_time_s) {
+          *settle_time_s = static_cast<double>(driver.now_ns() - start) * 1e-9;
+        }
         driver.sleep_for_s(rule.dwell_s);
         return sum / in_band;
       }
@@ -90,8 +96,8 @@ double settle_at(Driver& driver, double p, const SettleRule& rule, const CancelF
       below_after = (reached && v < p - 2.0 * tol) ? below_after + 1 : 0;
     }
     if (below_after >= rule.consecutive_reads) {
-      throw Unavailable("PRESSURE_SAG", "pressure reached " + kp(p) + " then sagged to " +
-                                            kp(v) + " (leak?)");
+      throw Unavailable("PRESSURE_SAG",
+                        "pressure reached " + kp(p) + " then sagged to " + kp(v) + " (leak?)");
     }
     if (std::abs(first - p) > 2.0 * tol && identical >= rule.stuck_reads) {
       throw Unavailable("PRESSURE_SENSOR_STUCK",

@@ -15,7 +15,9 @@ std::vector<CalibrationPoint> run_rig_calibration(
   detail::check_rule(plan.settle);
   std::vector<double> grid = plan.deflections_mm;
   if (grid.empty()) {
-    for (int i = 0; i <= 40; ++i) grid.push_back(0.2 * i);
+    for (int i = 0; i <= 40; ++i) {
+      grid.push_back(0.2 * i);
+    }
   }
   if (plan.pressures_kpa.empty() || plan.reads_per_point < 1 || !(plan.dwell_s >= 0.0)) {
     throw InvalidArgument("INVALID_PLAN",
@@ -24,13 +26,14 @@ std::vector<CalibrationPoint> run_rig_calibration(
   detail::check_pressures(driver, plan.pressures_kpa);
   detail::check_active(driver);
   const Capabilities caps = driver.capabilities();
-  if (!caps.has_rig) throw FailedPrecondition("NO_RIG", driver.kind() + " driver has no rig");
+  if (!caps.has_rig) {
+    throw FailedPrecondition("NO_RIG", driver.kind() + " driver has no rig");
+  }
   for (double d : grid) {
     if (!std::isfinite(d) || d < 0.0 || d > caps.rig_max_deflection_mm) {
       throw InvalidArgument("INVALID_PLAN", "deflection " + format_double(d) +
                                                 " mm outside the rig's [0, " +
-                                                format_double(caps.rig_max_deflection_mm) +
-                                                "] mm");
+                                                format_double(caps.rig_max_deflection_mm) + "] mm");
     }
   }
   return detail::vent_on_exit(driver, [&] {
@@ -44,10 +47,12 @@ std::vector<CalibrationPoint> run_rig_calibration(
       settle_at(driver, p, plan.settle, cancelled);
       for (double d : grid) {
         detail::check_cancel(cancelled, "during rig calibration at " + kp(p));
-        if (progress) progress({static_cast<int>(points.size()), total, p, d});
+        if (progress) {
+          progress({static_cast<int>(points.size()), total, p, d});
+        }
         if (Status s = driver.rig_move_to_mm(d); !s.ok) {
-          throw Unavailable(s.reason, "rig move to " + format_double(d) + " mm at " + kp(p) +
-                                          ": " + s.detail);
+          throw Unavailable(
+              s.reason, "rig move to " + format_double(d) + " mm at " + kp(p) + ": " + s.detail);
         }
         driver.sleep_for_s(plan.dwell_s);
         double sum = 0.0;

@@ -23,8 +23,8 @@ vision::FrameMeasurement capture_measure(Driver& driver, const vision::StereoPip
   for (int i = 0; i < n; ++i) {
     Result<Frame> f = driver.capture();
     if (!f.ok()) {
-      throw Unavailable(f.status.reason, "capture at " + kp(pressure_kpa) + " failed: " +
-                                             f.status.detail);
+      throw Unavailable(f.status.reason,
+                        "capture at " + kp(pressure_kpa) + " failed: " + f.status.detail);
     }
     stamp_ns = f.value.stamp_ns;
     frame_pressure_kpa = f.value.pressure_kpa;
@@ -35,9 +35,13 @@ vision::FrameMeasurement capture_measure(Driver& driver, const vision::StereoPip
     } else {
       throw Unavailable("EMPTY_FRAME", "the driver returned a frame without images or pixels");
     }
-    if (last.valid) valid.push_back(last);
+    if (last.valid) {
+      valid.push_back(last);
+    }
   }
-  if (valid.size() <= 1) return valid.empty() ? last : valid.front();
+  if (valid.size() <= 1) {
+    return valid.empty() ? last : valid.front();
+  }
   vision::StereoObservation mean = valid.front().observation;
   const auto acc = [&](vision::Correspondence vision::StereoObservation::*c) {
     vision::Correspondence sum{{0, 0}, {0, 0}};
@@ -52,7 +56,9 @@ vision::FrameMeasurement capture_measure(Driver& driver, const vision::StereoPip
   acc(&vision::StereoObservation::left_tip);
   acc(&vision::StereoObservation::right_tip);
   bool edges = true;
-  for (const auto& m : valid) edges = edges && m.observation.has_edges;
+  for (const auto& m : valid) {
+    edges = edges && m.observation.has_edges;
+  }
   mean.has_edges = edges;
   if (edges) {
     acc(&vision::StereoObservation::left_edge);
@@ -66,11 +72,13 @@ vision::FrameMeasurement capture_measure(Driver& driver, const vision::StereoPip
 void hold_check(Driver& driver, double p, const SettleRule& rule, double frame_pressure) {
   driver.sleep_for_s(rule.hold_check_s);
   Result<double> r = driver.read_pressure_kpa();
-  if (!r.ok()) throw Unavailable(r.status.reason, r.status.detail);
+  if (!r.ok()) {
+    throw Unavailable(r.status.reason, r.status.detail);
+  }
   for (double v : {frame_pressure, r.value}) {
     if (std::isfinite(v) && v < p - 2.0 * rule.tolerance_kpa) {
-      throw Unavailable("PRESSURE_SAG", "pressure sagged to " + kp(v) + " while holding " +
-                                            kp(p) + " (leak?)");
+      throw Unavailable("PRESSURE_SAG",
+                        "pressure sagged to " + kp(v) + " while holding " + kp(p) + " (leak?)");
     }
   }
 }
@@ -81,7 +89,9 @@ SweepResult sweep_body(Driver& driver, const vision::StereoPipeline& pipeline,
   const int64_t t0 = driver.now_ns();
   const int steps = static_cast<int>(plan.pressures_kpa.size());
   const auto report = [&](int step, double p, const char* phase) {
-    if (progress) progress({step, steps, p, phase});
+    if (progress) {
+      progress({step, steps, p, phase});
+    }
   };
   SweepResult out;
   // Rest frame at 0 kPa.
@@ -95,7 +105,9 @@ SweepResult sweep_body(Driver& driver, const vision::StereoPipeline& pipeline,
                                                        out.rest.reason + " " + out.rest.detail);
   }
   const vision::DeflectionEstimator estimator(out.rest);
-  if (out.rest.has_object) out.gaps = estimator.gaps(out.rest);
+  if (out.rest.has_object) {
+    out.gaps = estimator.gaps(out.rest);
+  }
   double width = plan.object_width_mm;
   out.gap_source = "plan_width";
   if (!std::isfinite(width) && std::isfinite(driver.object_width_hint_mm())) {
@@ -112,18 +124,17 @@ SweepResult sweep_body(Driver& driver, const vision::StereoPipeline& pipeline,
     out.input.right_gap_mm = out.gaps.right_gap_mm;
     out.input.object_width_mm = out.gaps.object_width_mm;
   } else {
-    throw FailedPrecondition("GAP_UNKNOWN",
-                             "the rest frame shows no object edges (" + out.rest.object_reason +
-                                 ": " + out.rest.object_detail +
-                                 ") and no object width is known");
+    throw FailedPrecondition(
+        "GAP_UNKNOWN", "the rest frame shows no object edges (" + out.rest.object_reason + ": " +
+                           out.rest.object_detail + ") and no object width is known");
   }
   for (int i = 0; i < steps; ++i) {
     const double p = plan.pressures_kpa[i];
     SweepFrame frame;
     frame.pressure_kpa = p;
     report(i, p, "settle");
-    frame.measured_pressure_kpa = settle_at(driver, p, plan.settle, cancelled,
-                                            &frame.settle_time_s);
+    frame.measured_pressure_kpa =
+        settle_at(driver, p, plan.settle, cancelled, &frame.settle_time_s);
     report(i, p, "capture");
     frame.measurement =
         capture_measure(driver, pipeline, plan.frames_per_step, p, frame.stamp_ns, frame_p);
@@ -157,19 +168,21 @@ SweepResult sweep_body(Driver& driver, const vision::StereoPipeline& pipeline,
 
 }  // namespace
 
-SweepResult run_sweep(Driver& driver, const vision::StereoPipeline& pipeline,
-                      const SweepPlan& plan, const CancelFn& cancelled,
+SweepResult run_sweep(Driver& driver, const vision::StereoPipeline& pipeline, const SweepPlan& plan,
+                      const CancelFn& cancelled,
                       const std::function<void(const SweepProgress&)>& progress) {
   detail::check_rule(plan.settle);
-  if (plan.pressures_kpa.empty()) throw InvalidArgument("INVALID_PLAN", "no pressure to sweep");
+  if (plan.pressures_kpa.empty()) {
+    throw InvalidArgument("INVALID_PLAN", "no pressure to sweep");
+  }
   if (plan.rest_frames < 1 || plan.frames_per_step < 1) {
     throw InvalidArgument("INVALID_PLAN", "rest_frames and frames_per_step must be >= 1");
   }
   for (size_t i = 0; i < plan.pressures_kpa.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (plan.pressures_kpa[i] == plan.pressures_kpa[j]) {
-        throw InvalidArgument("INVALID_PLAN", "pressure " + kp(plan.pressures_kpa[i]) +
-                                                  " planned twice");
+        throw InvalidArgument("INVALID_PLAN",
+                              "pressure " + kp(plan.pressures_kpa[i]) + " planned twice");
       }
     }
   }
@@ -178,9 +191,8 @@ SweepResult run_sweep(Driver& driver, const vision::StereoPipeline& pipeline,
   if (!driver.capabilities().has_camera) {
     throw FailedPrecondition("NO_CAMERA", driver.kind() + " driver has no camera");
   }
-  return detail::vent_on_exit(driver, [&] {
-    return sweep_body(driver, pipeline, plan, cancelled, progress);
-  });
+  return detail::vent_on_exit(
+      driver, [&] { return sweep_body(driver, pipeline, plan, cancelled, progress); });
 }
 
 }  // namespace spg::drivers

@@ -33,7 +33,8 @@ inline std::vector<std::map<std::string, std::string>> read_csv(const std::strin
 
 /// Linear interpolation in a table sorted by x; NaN outside.
 inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  if (x.empty() || !(at >= x.front() && at <= x.back())) return std::numeric_limits<double>::quiet_NaN();
+  if (x.empty() || !(at >= x.front() && at <= x.back()))
+    return std::numeric_limits<double>::quiet_NaN();
   for (size_t i = 1; i < x.size(); ++i) {
     if (at <= x[i]) return y[i - 1] + (y[i] - y[i - 1]) * (at - x[i - 1]) / (x[i] - x[i - 1]);
   }

@@ -31,7 +31,8 @@ Outcome sweep(MockDriver& d, const std::function<void(const SweepProgress&)>& on
   SweepPlan plan;
   plan.pressures_kpa = {0, 10, 20, 30, 40};
   try {
-    run_sweep(d, pipeline, plan, [] { return false; }, on_progress);
+    run_sweep(
+        d, pipeline, plan, [] { return false; }, on_progress);
   } catch (const spg::Unavailable& e) {
     return {e.reason(), e.what()};
   } catch (const spg::Error& e) {

@@ -28,9 +28,9 @@ TEST(MockPhysics, LinearSpringAgainstLinearSpaSolvedByHand) {
     const double d_hand = (b + k * g) / (k - a);
     const double f_hand = k * (d_hand - g);
     const MockSideTruth t = d.solve_side(true, p);
-    std::cout << "  P " << p << " kPa: a " << a << " N/mm, b " << b << " N -> hand d "
-              << d_hand << " mm F " << f_hand << " N; mock d " << t.deflection_mm << " mm F "
-              << t.force_n << " N\n";
+    std::cout << "  P " << p << " kPa: a " << a << " N/mm, b " << b << " N -> hand d " << d_hand
+              << " mm F " << f_hand << " N; mock d " << t.deflection_mm << " mm F " << t.force_n
+              << " N\n";
     EXPECT_TRUE(t.touching);
     EXPECT_NEAR(t.deflection_mm, d_hand, 1e-7);
     EXPECT_NEAR(t.force_n, f_hand, 1e-7);

@@ -1,12 +1,12 @@
 // DriverParams and the factory: typed getters, unknown keys and kinds named in the error.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "spg/core/error.hpp"
 #include "spg/drivers/factory.hpp"
 #include "spg/drivers/mock.hpp"
 #include "spg/vision/calibration.hpp"
-
-#include <fstream>
 
 using namespace spg;
 using namespace spg::drivers;
@@ -41,7 +41,11 @@ TEST(DriverParams, TypedGettersParseAndNameTheKeyOnError) {
   EXPECT_EQ(reason_of([&] { p.get_choice("c", "x", {"slim"}); }), "INVALID_PARAMETER");
   EXPECT_EQ(reason_of([&] { p.require_string("nope"); }, &msg), "MISSING_PARAMETER");
   EXPECT_NE(msg.find("'nope'"), std::string::npos) << msg;
-  EXPECT_EQ(reason_of([&] { p.check_known("mock", {"a", "n", "b", "c"}); }, &msg),
+  EXPECT_EQ(reason_of(
+                [&] {
+                  p.check_known("mock", {"a", "n", "b", "c"});
+                },
+                &msg),
             "UNKNOWN_PARAMETER");
   EXPECT_NE(msg.find("'bad'"), std::string::npos) << msg;
 }
@@ -56,13 +60,23 @@ TEST(Factory, UnknownKindListsTheKnownOnes) {
 
 TEST(Factory, MockParametersAreCheckedAndApplied) {
   std::string msg;
-  EXPECT_EQ(reason_of([&] { make_driver("mock", {{"objekt", "thin"}}); }, &msg),
+  EXPECT_EQ(reason_of(
+                [&] {
+                  make_driver("mock", {{"objekt", "thin"}});
+                },
+                &msg),
             "UNKNOWN_PARAMETER");
   EXPECT_NE(msg.find("'objekt'"), std::string::npos) << msg;
-  EXPECT_EQ(reason_of([&] { make_driver("mock", {{"object", "banana"}}); }, &msg),
+  EXPECT_EQ(reason_of(
+                [&] {
+                  make_driver("mock", {{"object", "banana"}});
+                },
+                &msg),
             "INVALID_PARAMETER");
   EXPECT_NE(msg.find("'object'"), std::string::npos) << msg;
-  EXPECT_EQ(reason_of([&] { make_driver("mock", {{"pressure_tau_s", "-1"}}); }),
+  EXPECT_EQ(reason_of([&] {
+              make_driver("mock", {{"pressure_tau_s", "-1"}});
+            }),
             "INVALID_PARAMETER");
   auto d = make_driver("mock", {{"object", "thick"}, {"gap_mm", "1.2"}, {"rig", "false"}});
   auto* mock = dynamic_cast<MockDriver*>(d.get());
@@ -92,7 +106,9 @@ TEST(Factory, LimitParametersNarrowTheRange) {
   // Beyond the device's range: intersection, never wider.
   auto w = make_driver("mock", {{"limit_max_kpa", "150"}});
   EXPECT_DOUBLE_EQ(w->limits().max_kpa, 100.0);
-  EXPECT_EQ(reason_of([&] { make_driver("mock", {{"limit_min_kpa", "70"}, {"limit_max_kpa", "60"}}); }),
+  EXPECT_EQ(reason_of([&] {
+              make_driver("mock", {{"limit_min_kpa", "70"}, {"limit_max_kpa", "60"}});
+            }),
             "INVALID_PARAMETER");
 }
 

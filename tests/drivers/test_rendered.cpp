@@ -37,10 +37,11 @@ TEST(RenderedCamera, TipsSunkBeyondTheOcclusionDeformationAreRejected) {
   plan.pressures_kpa = {10, 40};
   plan.rest_frames = 1;
   std::map<double, MockTruth> truth;
-  const SweepResult r = run_sweep(d, pipeline, plan, [] { return false; },
-                                  [&](const SweepProgress& p) {
-                                    if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
-                                  });
+  const SweepResult r = run_sweep(
+      d, pipeline, plan, [] { return false; },
+      [&](const SweepProgress& p) {
+        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
+      });
   for (const SweepFrame& f : r.frames) {
     std::cout << "  " << f.pressure_kpa << " kPa: true deformation "
               << truth[f.pressure_kpa].left.deformation_mm << " mm -> "
@@ -79,7 +80,8 @@ TEST(RenderedCamera, ImageFolderReplaysToTheLiveDeflections) {
   }
   d.vent();
   std::ofstream(dir + "/cal.yaml") << vision::calibration_to_string(*d.calibration());
-  auto replay = make_driver("replay", {{"recording", dir}, {"calibration_file", dir + "/cal.yaml"}});
+  auto replay =
+      make_driver("replay", {{"recording", dir}, {"calibration_file", dir + "/cal.yaml"}});
   ASSERT_TRUE(replay->configure().ok);
   ASSERT_TRUE(replay->activate().ok);
   EXPECT_TRUE(replay->capabilities().camera_gives_images);

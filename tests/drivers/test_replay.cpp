@@ -66,10 +66,10 @@ TEST(ReplayFormat, BadInputNamesTheLineAndColumn) {
 
 TEST(ReplayDriver, AnswersRecordedStepsAndNamesThemForOthers) {
   const std::string rec = write_file("replay_unit.csv", kRecording);
-  const std::string cal =
-      write_file("replay_unit_cal.yaml", vision::calibration_to_string(vision::study_calibration()));
-  auto d = make_driver("replay", {{"recording", rec}, {"calibration_file", cal},
-                                  {"object_width_mm", "20.9"}});
+  const std::string cal = write_file("replay_unit_cal.yaml",
+                                     vision::calibration_to_string(vision::study_calibration()));
+  auto d = make_driver(
+      "replay", {{"recording", rec}, {"calibration_file", cal}, {"object_width_mm", "20.9"}});
   ASSERT_TRUE(d->configure().ok);
   ASSERT_TRUE(d->activate().ok);
   EXPECT_DOUBLE_EQ(d->object_width_hint_mm(), 20.9);
@@ -93,10 +93,10 @@ TEST(ReplayDriver, AnswersRecordedStepsAndNamesThemForOthers) {
 
 TEST(ReplayDriver, SweepOverAnUnrecordedPressureNamesTheRecordedOnes) {
   const std::string rec = write_file("replay_unit2.csv", kRecording);
-  const std::string cal =
-      write_file("replay_unit2_cal.yaml", vision::calibration_to_string(vision::study_calibration()));
-  auto d = make_driver("replay", {{"recording", rec}, {"calibration_file", cal},
-                                  {"object_width_mm", "20.9"}});
+  const std::string cal = write_file("replay_unit2_cal.yaml",
+                                     vision::calibration_to_string(vision::study_calibration()));
+  auto d = make_driver(
+      "replay", {{"recording", rec}, {"calibration_file", cal}, {"object_width_mm", "20.9"}});
   ASSERT_TRUE(d->configure().ok);
   ASSERT_TRUE(d->activate().ok);
   const vision::StereoPipeline pipeline(*d->calibration());

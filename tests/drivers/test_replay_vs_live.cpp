@@ -38,10 +38,11 @@ TEST(ReplayVsLive, SameDeflectionsAsTheLiveRenderedPath) {
                               << m.object_detail;
   }
   std::map<double, MockTruth> truth;
-  const SweepResult a = run_sweep(live, pipeline, plan, [] { return false; },
-                                  [&](const SweepProgress& p) {
-                                    if (p.phase == "capture") truth[p.pressure_kpa] = live.truth();
-                                  });
+  const SweepResult a = run_sweep(
+      live, pipeline, plan, [] { return false; },
+      [&](const SweepProgress& p) {
+        if (p.phase == "capture") truth[p.pressure_kpa] = live.truth();
+      });
   ASSERT_TRUE(a.rest.valid) << a.rest.reason;
   // The recording: the rest frame as the 0 kPa row, then every step's detected tip/edge pixels.
   std::vector<ReplayStep> rec;
@@ -80,7 +81,7 @@ TEST(ReplayVsLive, SameDeflectionsAsTheLiveRenderedPath) {
   }
   EXPECT_NEAR(b.input.left_gap_mm, a.input.left_gap_mm, 1e-5);
   EXPECT_NEAR(b.input.right_gap_mm, a.input.right_gap_mm, 1e-5);
-  std::cout << "  gaps live " << a.input.left_gap_mm << " / " << a.input.right_gap_mm
-            << " replay " << b.input.left_gap_mm << " / " << b.input.right_gap_mm << " true "
-            << c.gap_mm << " mm\n";
+  std::cout << "  gaps live " << a.input.left_gap_mm << " / " << a.input.right_gap_mm << " replay "
+            << b.input.left_gap_mm << " / " << b.input.right_gap_mm << " true " << c.gap_mm
+            << " mm\n";
 }

@@ -36,9 +36,9 @@ TEST(RigFit, ReproducesTheMockModelWithinItsBounds) {
     const double ra = std::abs(f.slope_n_per_mm - t.slope_n_per_mm) / f.slope_ci95_n_per_mm;
     const double rb = std::abs(f.intercept_n - t.intercept_n) / f.intercept_ci95_n;
     std::cout << "  " << std::setw(5) << t.pressure_kpa << " | " << t.slope_n_per_mm << " "
-              << f.slope_n_per_mm << " " << f.slope_ci95_n_per_mm << " | " << t.intercept_n
-              << " " << f.intercept_n << " " << f.intercept_ci95_n << " | " << f.points_used
-              << " | " << ra << " " << rb << "\n";
+              << f.slope_n_per_mm << " " << f.slope_ci95_n_per_mm << " | " << t.intercept_n << " "
+              << f.intercept_n << " " << f.intercept_ci95_n << " | " << f.points_used << " | " << ra
+              << " " << rb << "\n";
     within += (ra <= 1.0) + (rb <= 1.0);
     total += 2;
     // Each coefficient inside twice its 95 % half width (a 4-sigma miss would be a real bias) ...

@@ -60,10 +60,11 @@ TEST_P(SenseTubes, RecoversTheCompressionCurveAndGap) {
   ASSERT_TRUE(d.activate().ok);
   const vision::StereoPipeline pipeline(*d.calibration());
   std::map<double, MockTruth> truth;
-  const SweepResult sweep = run_sweep(d, pipeline, SweepPlan{}, [] { return false; },
-                                      [&](const SweepProgress& p) {
-                                        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
-                                      });
+  const SweepResult sweep = run_sweep(
+      d, pipeline, SweepPlan{}, [] { return false; },
+      [&](const SweepProgress& p) {
+        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
+      });
   const GripperModel model{default_srt_m3064_model(), default_srt_m3064_model()};
   const StiffnessProfile profile = sense_stiffness(sweep.input, model);
 
@@ -96,12 +97,12 @@ TEST_P(SenseTubes, RecoversTheCompressionCurveAndGap) {
   }
   ASSERT_GE(errors.size(), 3u) << "too few covered steps to judge";
   std::sort(errors.begin(), errors.end());
-  const double median = errors.size() % 2 ? errors[errors.size() / 2]
-                                          : 0.5 * (errors[errors.size() / 2 - 1] +
-                                                   errors[errors.size() / 2]);
+  const double median = errors.size() % 2
+                            ? errors[errors.size() / 2]
+                            : 0.5 * (errors[errors.size() / 2 - 1] + errors[errors.size() / 2]);
   std::cout << "    covered deformation " << covered_lo << ".." << covered_hi << " mm, "
-            << errors.size() << " steps compared, median relative force error "
-            << 100.0 * median << " % (limit " << 100.0 * tc.max_median_error << " %)\n";
+            << errors.size() << " steps compared, median relative force error " << 100.0 * median
+            << " % (limit " << 100.0 * tc.max_median_error << " %)\n";
   EXPECT_LE(median, tc.max_median_error);
   EXPECT_NEAR(profile.gap_mm, gap, 0.05);
 }
@@ -126,10 +127,11 @@ TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
   ASSERT_TRUE(d.activate().ok);
   const vision::StereoPipeline pipeline(*d.calibration());
   std::map<double, MockTruth> truth;
-  const SweepResult sweep = run_sweep(d, pipeline, SweepPlan{}, [] { return false; },
-                                      [&](const SweepProgress& p) {
-                                        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
-                                      });
+  const SweepResult sweep = run_sweep(
+      d, pipeline, SweepPlan{}, [] { return false; },
+      [&](const SweepProgress& p) {
+        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
+      });
   std::vector<SpaLine> left_lines = default_srt_m3064_model().lines();
   for (SpaLine& l : left_lines) {
     l.slope_n_per_mm *= 1.15;

@@ -6,15 +6,41 @@
 namespace spg::drivers {
 
 std::vector<std::string> MockConfig::keys() {
-  return {"time_scale", "clock", "seed", "min_pressure_kpa", "max_pressure_kpa",
-          "pressure_resolution_kpa", "pressure_tau_s", "pressure_noise_kpa", "model_file",
-          "left_force_scale", "left_force_offset_n", "right_force_scale", "right_force_offset_n",
-          "object", "object_width_mm", "gap_mm", "spring_stiffness_n_per_mm",
-          "rest_tip_distance_mm", "camera", "depth_mm", "pixel_noise_px", "image_noise",
-          "occlusion_deformation_mm", "calibration_file", "rig", "rig_side",
-          "rig_max_deflection_mm", "rig_speed_mm_per_s", "load_cell_noise_n",
-          "load_cell_resolution_n", "fault_camera_lost", "fault_sensor_stuck",
-          "fault_leak_kpa_per_s", "fault_slow_settling", "fault_rig_stall_mm"};
+  return {"time_scale",
+          "clock",
+          "seed",
+          "min_pressure_kpa",
+          "max_pressure_kpa",
+          "pressure_resolution_kpa",
+          "pressure_tau_s",
+          "pressure_noise_kpa",
+          "model_file",
+          "left_force_scale",
+          "left_force_offset_n",
+          "right_force_scale",
+          "right_force_offset_n",
+          "object",
+          "object_width_mm",
+          "gap_mm",
+          "spring_stiffness_n_per_mm",
+          "rest_tip_distance_mm",
+          "camera",
+          "depth_mm",
+          "pixel_noise_px",
+          "image_noise",
+          "occlusion_deformation_mm",
+          "calibration_file",
+          "rig",
+          "rig_side",
+          "rig_max_deflection_mm",
+          "rig_speed_mm_per_s",
+          "load_cell_noise_n",
+          "load_cell_resolution_n",
+          "fault_camera_lost",
+          "fault_sensor_stuck",
+          "fault_leak_kpa_per_s",
+          "fault_slow_settling",
+          "fault_rig_stall_mm"};
 }
 
 MockConfig MockConfig::from_params(const DriverParams& p) {
@@ -40,8 +66,7 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.left_force_scale = p.get_double("left_force_scale", c.left_force_scale, 0.1, 10.0);
   c.left_force_offset_n = p.get_double("left_force_offset_n", c.left_force_offset_n, -5.0, 5.0);
   c.right_force_scale = p.get_double("right_force_scale", c.right_force_scale, 0.1, 10.0);
-  c.right_force_offset_n =
-      p.get_double("right_force_offset_n", c.right_force_offset_n, -5.0, 5.0);
+  c.right_force_offset_n = p.get_double("right_force_offset_n", c.right_force_offset_n, -5.0, 5.0);
   const std::string object =
       p.get_choice("object", "medium", {"none", "thin", "slim", "medium", "thick", "spring"});
   c.object = object == "none"     ? MockObject::kNone
@@ -54,10 +79,9 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.gap_mm = p.get_double("gap_mm", c.gap_mm, 0.0, 10.0);
   c.spring_stiffness_n_per_mm =
       p.get_double("spring_stiffness_n_per_mm", c.spring_stiffness_n_per_mm, 1e-4, 1e3);
-  c.rest_tip_distance_mm =
-      p.get_double("rest_tip_distance_mm", c.rest_tip_distance_mm, 2.0, 80.0);
-  const std::string camera = p.get_choice("camera", "observations",
-                                          {"none", "observations", "images"});
+  c.rest_tip_distance_mm = p.get_double("rest_tip_distance_mm", c.rest_tip_distance_mm, 2.0, 80.0);
+  const std::string camera =
+      p.get_choice("camera", "observations", {"none", "observations", "images"});
   c.camera = camera == "none"           ? MockCamera::kNone
              : camera == "observations" ? MockCamera::kObservations
                                         : MockCamera::kImages;
@@ -80,7 +104,9 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.fault_leak_kpa_per_s = p.get_double("fault_leak_kpa_per_s", c.fault_leak_kpa_per_s, 0.0, 1e4);
   c.fault_slow_settling = p.get_double("fault_slow_settling", c.fault_slow_settling, 1.0, 1e6);
   c.fault_rig_stall_mm = p.get_double("fault_rig_stall_mm", c.fault_rig_stall_mm, 0.0, 40.0);
-  if (!p.has("fault_rig_stall_mm")) c.fault_rig_stall_mm = kNaN;
+  if (!p.has("fault_rig_stall_mm")) {
+    c.fault_rig_stall_mm = kNaN;
+  }
   return c;
 }
 

@@ -16,9 +16,9 @@ Result<Frame> MockDriver::do_capture() {
     return Result<Frame>::failure(fail("CAMERA_LOST", "mock stereo camera stopped answering"));
   }
   Frame frame;
-  frame.stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       s.t0.time_since_epoch()).count() +
-                   static_cast<int64_t>(s.sim_s * 1e9);
+  frame.stamp_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(s.t0.time_since_epoch()).count() +
+      static_cast<int64_t>(s.sim_s * 1e9);
   frame.pressure_kpa = s.read_sensor();
   const MockTruth t = s.truth_now();
   const vision::Scene scene = s.scene(t);
@@ -39,8 +39,8 @@ Result<Frame> MockDriver::do_capture() {
       vision::RenderOptions options;
       options.noise_sigma = s.cfg.image_noise;
       options.occlude_beyond_mm = s.cfg.occlusion_deformation_mm;
-      frame.images = vision::render_stereo(s.calib, scene, options, s.cfg.seed + ++s.frame_seed)
-                         .images;
+      frame.images =
+          vision::render_stereo(s.calib, scene, options, s.cfg.seed + ++s.frame_seed).images;
     }
   } catch (const Error& e) {
     return Result<Frame>::failure(Status::failure("CAMERA_FAILURE", e.what()));
@@ -54,24 +54,24 @@ Status MockDriver::do_rig_move_to_mm(double target) {
   {
     std::lock_guard<std::mutex> lock(impl_->m);
     Impl& s = *impl_;
-    if (!s.cfg.rig) return Status::failure("NO_RIG", "mock configured without calibration rig");
+    if (!s.cfg.rig) {
+      return Status::failure("NO_RIG", "mock configured without calibration rig");
+    }
     if (target < 0.0 || target > s.cfg.rig_max_deflection_mm) {
-      return Status::failure("RIG_OUT_OF_RANGE", "deflection " + format_double(target) +
-                                                     " mm outside the rig's [0, " +
-                                                     format_double(s.cfg.rig_max_deflection_mm) +
-                                                     "] mm");
+      return Status::failure("RIG_OUT_OF_RANGE",
+                             "deflection " + format_double(target) + " mm outside the rig's [0, " +
+                                 format_double(s.cfg.rig_max_deflection_mm) + "] mm");
     }
     s.advance();
     const double start = std::isfinite(s.rig_pos) ? s.rig_pos : 0.0;
     double end = target;
     const double lo = std::min(start, target), hi = std::max(start, target);
-    if (std::isfinite(s.rig_stall) && target != start && target != s.rig_stall && s.rig_stall >= lo &&
-        s.rig_stall <= hi) {
+    if (std::isfinite(s.rig_stall) && target != start && target != s.rig_stall &&
+        s.rig_stall >= lo && s.rig_stall <= hi) {
       end = s.rig_stall;
-      result = Status::failure("RIG_STALLED", "rig stage stalled at " +
-                                                  format_double(s.rig_stall) +
-                                                  " mm on its way to " + format_double(target) +
-                                                  " mm");
+      result =
+          Status::failure("RIG_STALLED", "rig stage stalled at " + format_double(s.rig_stall) +
+                                             " mm on its way to " + format_double(target) + " mm");
     }
     travel_s = std::abs(end - start) / s.cfg.rig_speed_mm_per_s;
     s.rig_pos = end;  // the load cell sees the final position once the motion ends
@@ -88,9 +88,13 @@ Result<double> MockDriver::do_rig_read_force_n() {
         Status::failure("NO_RIG", "mock configured without calibration rig"));
   }
   s.advance();
-  if (!std::isfinite(s.rig_pos)) return Result<double>::success(0.0);
+  if (!std::isfinite(s.rig_pos)) {
+    return Result<double>::success(0.0);
+  }
   const MockSideTruth t = s.side(s.rig_left(), s.pressure, true);
-  if (!t.touching) return Result<double>::success(0.0);  // the tip does not reach the load cell
+  if (!t.touching) {
+    return Result<double>::success(0.0);  // the tip does not reach the load cell
+  }
   std::normal_distribution<double> n(0.0, s.cfg.load_cell_noise_n);
   const double noisy = t.force_n + (s.cfg.load_cell_noise_n > 0.0 ? n(s.rng) : 0.0);
   return Result<double>::success(std::max(0.0, quantize(noisy, s.cfg.load_cell_resolution_n)));

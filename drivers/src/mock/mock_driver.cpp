@@ -32,8 +32,8 @@ Capabilities MockDriver::capabilities() const {
   caps.has_rig = c.rig;
   caps.rig_max_deflection_mm = c.rig ? c.rig_max_deflection_mm : 0.0;
   caps.load_cell_resolution_n = c.rig ? c.load_cell_resolution_n : 0.0;
-  static const char* kObjects[] = {"no object", "thin tube", "slim tube", "medium tube",
-                                   "thick tube", "spring"};
+  static const char* kObjects[] = {"no object",   "thin tube",  "slim tube",
+                                   "medium tube", "thick tube", "spring"};
   caps.description = std::string("mock gripper: ") + kObjects[static_cast<int>(c.object)] +
                      (c.camera == MockCamera::kImages         ? ", rendered images"
                       : c.camera == MockCamera::kObservations ? ", projected observations"
@@ -42,13 +42,15 @@ Capabilities MockDriver::capabilities() const {
 }
 
 std::optional<vision::StereoCalibration> MockDriver::calibration() const {
-  if (impl_->cfg.camera == MockCamera::kNone) return std::nullopt;
+  if (impl_->cfg.camera == MockCamera::kNone) {
+    return std::nullopt;
+  }
   return impl_->calib;
 }
 
 int64_t MockDriver::now_ns() const {
-  const auto origin = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                          impl_->t0.time_since_epoch()).count();
+  const auto origin =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(impl_->t0.time_since_epoch()).count();
   return origin + static_cast<int64_t>(impl_->sim_now() * 1e9);
 }
 
@@ -77,7 +79,9 @@ void MockDriver::inject(MockFault fault, double value) {
   Impl& s = *impl_;
   s.advance();
   switch (fault) {
-    case MockFault::kCameraLost: s.camera_lost = true; break;
+    case MockFault::kCameraLost:
+      s.camera_lost = true;
+      break;
     case MockFault::kSensorStuck:
       s.stuck = true;
       s.stuck_value = s.last_read;
@@ -86,8 +90,12 @@ void MockDriver::inject(MockFault fault, double value) {
       s.leak = value > 0.0 ? value : 5.0;
       s.leak_since_s = s.sim_s;
       break;
-    case MockFault::kSlowSettling: s.slow = value > 1.0 ? value : 50.0; break;
-    case MockFault::kRigStall: s.rig_stall = value; break;
+    case MockFault::kSlowSettling:
+      s.slow = value > 1.0 ? value : 50.0;
+      break;
+    case MockFault::kRigStall:
+      s.rig_stall = value;
+      break;
   }
 }
 
@@ -111,7 +119,9 @@ Status MockDriver::do_configure() {
         return Status::failure("MODEL_FILE_UNREADABLE", "cannot read model file " + c.model_file);
       }
       s.model = SpaModel::from_text(text);
-      if (s.model.empty()) return Status::failure("MODEL_INVALID", c.model_file + " is empty");
+      if (s.model.empty()) {
+        return Status::failure("MODEL_INVALID", c.model_file + " is empty");
+      }
     }
     if (!c.calibration_file.empty()) {
       std::string text;
@@ -127,9 +137,15 @@ Status MockDriver::do_configure() {
   s.left_spa = {&s.model, c.left_force_scale, c.left_force_offset_n};
   s.right_spa = {&s.model, c.right_force_scale, c.right_force_offset_n};
   switch (c.object) {
-    case MockObject::kNone: s.object = mock::ObjectLaw(); break;
-    case MockObject::kSpring: s.object = mock::ObjectLaw::spring(c.spring_stiffness_n_per_mm); break;
-    default: s.object = mock::ObjectLaw::tube(c.object); break;
+    case MockObject::kNone:
+      s.object = mock::ObjectLaw();
+      break;
+    case MockObject::kSpring:
+      s.object = mock::ObjectLaw::spring(c.spring_stiffness_n_per_mm);
+      break;
+    default:
+      s.object = mock::ObjectLaw::tube(c.object);
+      break;
   }
   s.geometry.gap_mm = c.gap_mm;
   s.geometry.midline_mm = s.rest_distance() / 2.0;

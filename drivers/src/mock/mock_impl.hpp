@@ -32,12 +32,12 @@ struct MockDriver::Impl {
 
   mutable std::mutex m;
   std::mt19937_64 rng;
-  double sim_s = 0.0;        ///< time the regulator state refers to
+  double sim_s = 0.0;  ///< time the regulator state refers to
   double commanded = 0.0;
-  double pressure = 0.0;     ///< true
+  double pressure = 0.0;  ///< true
   /// The regulator valve closes within this of the command; a leak then lets the pressure sag.
   static constexpr double kValveCloseKpa = 0.5;
-  bool reached = false;      ///< pressure came within kValveCloseKpa of the command
+  bool reached = false;  ///< pressure came within kValveCloseKpa of the command
   double reached_s = 0.0;
   bool camera_lost = false;
   bool stuck = false;
@@ -52,14 +52,18 @@ struct MockDriver::Impl {
 
   std::atomic<int64_t> stepped_ns{0};  ///< simulated time of the stepped clock
   double sim_now() const {
-    if (cfg.clock == MockClockMode::kStepped) return static_cast<double>(stepped_ns.load()) * 1e-9;
+    if (cfg.clock == MockClockMode::kStepped) {
+      return static_cast<double>(stepped_ns.load()) * 1e-9;
+    }
     return std::chrono::duration<double>(MockClock::now() - t0).count() * cfg.time_scale;
   }
   double rest_distance() const {
     return object.present() ? cfg.object_width_mm + 2.0 * cfg.gap_mm : cfg.rest_tip_distance_mm;
   }
   double leak_target(double t) const {
-    if (leak <= 0.0 || !reached) return commanded;
+    if (leak <= 0.0 || !reached) {
+      return commanded;
+    }
     const double since = std::max(reached_s, leak_since_s);
     return std::max(0.0, commanded - leak * std::max(0.0, t - since));
   }
@@ -82,7 +86,9 @@ struct MockDriver::Impl {
     sim_s = std::max(sim_s, now);
   }
   double read_sensor() {
-    if (stuck) return stuck_value;
+    if (stuck) {
+      return stuck_value;
+    }
     std::normal_distribution<double> noise(0.0, cfg.pressure_noise_kpa);
     last_read = quantize(pressure + (cfg.pressure_noise_kpa > 0 ? noise(rng) : 0.0),
                          cfg.pressure_resolution_kpa);
@@ -91,8 +97,8 @@ struct MockDriver::Impl {
   bool rig_left() const { return cfg.rig_side == "left"; }
   MockSideTruth side(bool left, double p, bool with_rig) const {
     const double blocked = with_rig && cfg.rig && left == rig_left() ? rig_pos : kNaN;
-    MockSideTruth t = mock::solve_equilibrium(left ? left_spa : right_spa, object, geometry, p,
-                                              blocked);
+    MockSideTruth t =
+        mock::solve_equilibrium(left ? left_spa : right_spa, object, geometry, p, blocked);
     const double half = rest_distance() / 2.0;
     const double sign = left ? -1.0 : 1.0;
     t.tip_mm = centre_mm + axis * (sign * (half - t.deflection_mm));

@@ -29,8 +29,12 @@ ObjectLaw ObjectLaw::spring(double stiffness_n_per_mm) {
 }
 
 double ObjectLaw::force_n(double x) const {
-  if (kind_ == MockObject::kNone || !(x > 0.0)) return 0.0;
-  if (kind_ == MockObject::kSpring) return stiffness_ * x;
+  if (kind_ == MockObject::kNone || !(x > 0.0)) {
+    return 0.0;
+  }
+  if (kind_ == MockObject::kSpring) {
+    return stiffness_ * x;
+  }
   const size_t n = d_.size();
   if (x >= d_.back()) {
     // Linear with the slope of the table's last 1 mm (10 intervals of 0.1 mm).
@@ -93,8 +97,8 @@ double bisect(H h, double lo, double hi) {
 
 }  // namespace
 
-MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object,
-                                const SideGeometry& g, double p, double blocked_at_mm) {
+MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object, const SideGeometry& g,
+                                double p, double blocked_at_mm) {
   MockSideTruth t;
   t.gap_mm = g.gap_mm;
   const double lo = -g.max_opening_mm;

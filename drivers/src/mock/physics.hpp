@@ -43,7 +43,7 @@ struct SpaSide {
 
 struct SideGeometry {
   double gap_mm = 0.0;
-  double midline_mm = 0.0;     ///< largest deflection: half the rest tip distance
+  double midline_mm = 0.0;       ///< largest deflection: half the rest tip distance
   double max_opening_mm = 10.0;  ///< largest negative deflection (vacuum)
 };
 

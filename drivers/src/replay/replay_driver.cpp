@@ -36,10 +36,13 @@ std::vector<ReplayStep> scan_image_folder(const std::string& folder) {
   for (const auto& entry : fs::directory_iterator(folder)) {
     std::smatch m;
     const std::string name = entry.path().filename().string();
-    if (!std::regex_match(name, m, pattern)) continue;
+    if (!std::regex_match(name, m, pattern)) {
+      continue;
+    }
     const double p = std::stod(m[1].str());
-    auto it = std::find_if(steps.begin(), steps.end(),
-                           [&](const ReplayStep& s) { return std::abs(s.pressure_kpa - p) < 0.05; });
+    auto it = std::find_if(steps.begin(), steps.end(), [&](const ReplayStep& s) {
+      return std::abs(s.pressure_kpa - p) < 0.05;
+    });
     if (it == steps.end()) {
       steps.push_back({});
       it = steps.end() - 1;
@@ -49,24 +52,25 @@ std::vector<ReplayStep> scan_image_folder(const std::string& folder) {
       it->cam2_path = entry.path().string();
     } else {
       if (!it->cam1_path.empty()) {
-        throw InvalidArgument("BAD_RECORDING", "two images for " + format_double(p) + " kPa in " +
-                                                   folder);
+        throw InvalidArgument("BAD_RECORDING",
+                              "two images for " + format_double(p) + " kPa in " + folder);
       }
       it->cam1_path = entry.path().string();
     }
   }
   for (const auto& s : steps) {
     if (s.cam1_path.empty()) {
-      throw InvalidArgument("BAD_RECORDING", "no first-camera image for " +
-                                                 format_double(s.pressure_kpa) + " kPa in " +
-                                                 folder);
+      throw InvalidArgument(
+          "BAD_RECORDING",
+          "no first-camera image for " + format_double(s.pressure_kpa) + " kPa in " + folder);
     }
   }
   if (steps.empty()) {
     throw InvalidArgument("BAD_RECORDING", "no <pressure>kpa[_cam1|_cam2].png image in " + folder);
   }
-  std::sort(steps.begin(), steps.end(),
-            [](const ReplayStep& a, const ReplayStep& b) { return a.pressure_kpa < b.pressure_kpa; });
+  std::sort(steps.begin(), steps.end(), [](const ReplayStep& a, const ReplayStep& b) {
+    return a.pressure_kpa < b.pressure_kpa;
+  });
   return steps;
 }
 
@@ -75,8 +79,8 @@ std::vector<ReplayStep> scan_image_folder(const std::string& folder) {
 ReplayDriver::ReplayDriver(ReplayConfig config) : config_(std::move(config)) {
   std::error_code ec;
   if (!fs::exists(config_.recording, ec)) {
-    throw InvalidArgument("RECORDING_NOT_FOUND", "replay recording " + config_.recording +
-                                                     " does not exist");
+    throw InvalidArgument("RECORDING_NOT_FOUND",
+                          "replay recording " + config_.recording + " does not exist");
   }
   if (fs::is_directory(config_.recording, ec)) {
     images_ = true;
@@ -136,10 +140,12 @@ Status ReplayDriver::do_set_pressure_kpa(double p) {
     }
   }
   std::string recorded;
-  for (const auto& s : steps_) recorded += (recorded.empty() ? "" : ", ") + format_double(s.pressure_kpa);
-  return Status::failure("PRESSURE_NOT_RECORDED", "pressure " + format_double(p) +
-                                                      " kPa was not recorded; recorded: " +
-                                                      recorded + " kPa");
+  for (const auto& s : steps_) {
+    recorded += (recorded.empty() ? "" : ", ") + format_double(s.pressure_kpa);
+  }
+  return Status::failure(
+      "PRESSURE_NOT_RECORDED",
+      "pressure " + format_double(p) + " kPa was not recorded; recorded: " + recorded + " kPa");
 }
 
 Result<double> ReplayDriver::do_read_pressure_kpa() {
@@ -149,7 +155,9 @@ Result<double> ReplayDriver::do_read_pressure_kpa() {
 Status ReplayDriver::do_vent() {
   current_ = -1;
   for (size_t i = 0; i < steps_.size(); ++i) {
-    if (std::abs(steps_[i].pressure_kpa) < 0.05) current_ = static_cast<int>(i);
+    if (std::abs(steps_[i].pressure_kpa) < 0.05) {
+      current_ = static_cast<int>(i);
+    }
   }
   return Status::success();
 }

@@ -12,12 +12,10 @@ namespace spg::drivers {
 
 namespace {
 
-const char* const kTipColumns[] = {"left_cam1_u",  "left_cam1_v",  "left_cam2_u",
-                                   "left_cam2_v",  "right_cam1_u", "right_cam1_v",
-                                   "right_cam2_u", "right_cam2_v"};
-const char* const kEdgeColumns[] = {"left_edge_cam1_u",  "left_edge_cam1_v",
-                                    "left_edge_cam2_u",  "left_edge_cam2_v",
-                                    "right_edge_cam1_u", "right_edge_cam1_v",
+const char* const kTipColumns[] = {"left_cam1_u",  "left_cam1_v",  "left_cam2_u",  "left_cam2_v",
+                                   "right_cam1_u", "right_cam1_v", "right_cam2_u", "right_cam2_v"};
+const char* const kEdgeColumns[] = {"left_edge_cam1_u",  "left_edge_cam1_v",  "left_edge_cam2_u",
+                                    "left_edge_cam2_v",  "right_edge_cam1_u", "right_edge_cam1_v",
                                     "right_edge_cam2_u", "right_edge_cam2_v"};
 
 std::vector<std::string> split(const std::string& line) {
@@ -29,13 +27,15 @@ std::vector<std::string> split(const std::string& line) {
     size_t e = cell.find_last_not_of(" \t\r");
     out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
   }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
+  if (!line.empty() && line.back() == ',') {
+    out.emplace_back();
+  }
   return out;
 }
 
 [[noreturn]] void bad(int line, const std::string& what) {
-  throw InvalidArgument("BAD_RECORDING", "replay recording line " + std::to_string(line) + ": " +
-                                             what);
+  throw InvalidArgument("BAD_RECORDING",
+                        "replay recording line " + std::to_string(line) + ": " + what);
 }
 
 double number(const std::string& cell, int line, const std::string& column) {
@@ -63,25 +63,37 @@ std::vector<ReplayStep> parse_replay_csv(const std::string& text) {
   std::vector<ReplayStep> steps;
   while (std::getline(in, line)) {
     ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
     const size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
+    if (first == std::string::npos || line[first] == '#') {
+      continue;
+    }
     const std::vector<std::string> cells = split(line);
     if (!have_header) {
-      for (size_t i = 0; i < cells.size(); ++i) col[cells[i]] = i;
+      for (size_t i = 0; i < cells.size(); ++i) {
+        col[cells[i]] = i;
+      }
       std::vector<std::string> need = {"pressure_kpa"};
       need.insert(need.end(), std::begin(kTipColumns), std::end(kTipColumns));
       for (const auto& n : need) {
-        if (!col.count(n)) bad(line_no, "header lacks column '" + n + "'");
+        if (!col.count(n)) {
+          bad(line_no, "header lacks column '" + n + "'");
+        }
       }
       have_edges = true;
-      for (const char* n : kEdgeColumns) have_edges = have_edges && col.count(n);
+      for (const char* n : kEdgeColumns) {
+        have_edges = have_edges && col.count(n);
+      }
       have_header = true;
       continue;
     }
     const auto cell = [&](const std::string& name) {
       const size_t i = col.at(name);
-      if (i >= cells.size()) bad(line_no, "missing column '" + name + "'");
+      if (i >= cells.size()) {
+        bad(line_no, "missing column '" + name + "'");
+      }
       return number(cells[i], line_no, name);
     };
     ReplayStep step;
@@ -92,7 +104,9 @@ std::vector<ReplayStep> parse_replay_csv(const std::string& text) {
       }
     }
     double v[8];
-    for (int i = 0; i < 8; ++i) v[i] = cell(kTipColumns[i]);
+    for (int i = 0; i < 8; ++i) {
+      v[i] = cell(kTipColumns[i]);
+    }
     set_corr(step.observation.left_tip, v);
     set_corr(step.observation.right_tip, v + 4);
     int empty_edges = 0;
@@ -101,10 +115,14 @@ std::vector<ReplayStep> parse_replay_csv(const std::string& text) {
         const size_t i = col.at(n);
         empty_edges += i >= cells.size() || cells[i].empty();
       }
-      if (empty_edges != 0 && empty_edges != 8) bad(line_no, "edge columns partly empty");
+      if (empty_edges != 0 && empty_edges != 8) {
+        bad(line_no, "edge columns partly empty");
+      }
     }
     if (have_edges && empty_edges == 0) {
-      for (int i = 0; i < 8; ++i) v[i] = cell(kEdgeColumns[i]);
+      for (int i = 0; i < 8; ++i) {
+        v[i] = cell(kEdgeColumns[i]);
+      }
       set_corr(step.observation.left_edge, v);
       set_corr(step.observation.right_edge, v + 4);
       step.observation.has_edges = true;
@@ -112,8 +130,12 @@ std::vector<ReplayStep> parse_replay_csv(const std::string& text) {
     step.observation.undistorted = true;
     steps.push_back(step);
   }
-  if (!have_header) bad(line_no, "no header line");
-  if (steps.empty()) bad(line_no, "no recorded step");
+  if (!have_header) {
+    bad(line_no, "no header line");
+  }
+  if (steps.empty()) {
+    bad(line_no, "no recorded step");
+  }
   return steps;
 }
 
@@ -123,14 +145,22 @@ std::string write_replay_csv(const std::vector<ReplayStep>& steps, const std::st
   if (!comment.empty()) {
     std::istringstream c(comment);
     std::string l;
-    while (std::getline(c, l)) out << "# " << l << "\n";
+    while (std::getline(c, l)) {
+      out << "# " << l << "\n";
+    }
   }
   bool edges = false;  // edge columns when any step has edges; empty cells where it has none
-  for (const auto& s : steps) edges = edges || s.observation.has_edges;
+  for (const auto& s : steps) {
+    edges = edges || s.observation.has_edges;
+  }
   out << "pressure_kpa";
-  for (const char* n : kTipColumns) out << ',' << n;
+  for (const char* n : kTipColumns) {
+    out << ',' << n;
+  }
   if (edges) {
-    for (const char* n : kEdgeColumns) out << ',' << n;
+    for (const char* n : kEdgeColumns) {
+      out << ',' << n;
+    }
   }
   out << "\n";
   const auto put = [&](const vision::Correspondence& c) {

@@ -1,6 +1,7 @@
 #pragma once
 // The hardware boundary: one interface for the gripper's pressure regulator, stereo camera and
-// (optional) calibration rig. Implementations: mock (physical simulation), replay (recorded sweeps).
+// (optional) calibration rig. Implementations: mock (physical simulation), replay (recorded
+// sweeps).
 //
 // Lifecycle (modelled on ros2_control's hardware interface):
 //
@@ -21,8 +22,8 @@
 // driver in kError with a stable reason (e.g. "CAMERA_LOST", "DEVICE_LOST").
 //
 // Hard pressure limits are enforced here, below every caller: set_pressure_kpa() refuses any
-// command outside [limits().min, limits().max] ("PRESSURE_OUT_OF_LIMITS") and nothing is sent to the
-// device. Limits start at the device's capability range and can only be narrowed.
+// command outside [limits().min, limits().max] ("PRESSURE_OUT_OF_LIMITS") and nothing is sent to
+// the device. Limits start at the device's capability range and can only be narrowed.
 //
 // Thread safety: every public call is serialised by one mutex inside the base; calls are short
 // (capture may take the time of one frame), so a vent() from another thread waits at most that.
@@ -65,16 +66,16 @@ struct Result {
 };
 
 struct Capabilities {
-  double min_pressure_kpa = 0.0;          ///< device range
+  double min_pressure_kpa = 0.0;  ///< device range
   double max_pressure_kpa = 100.0;
-  double pressure_resolution_kpa = 0.1;   ///< regulator / sensor resolution
-  bool per_side_pressure = false;         ///< false: one regulator feeds both SPAs
+  double pressure_resolution_kpa = 0.1;  ///< regulator / sensor resolution
+  bool per_side_pressure = false;        ///< false: one regulator feeds both SPAs
   bool has_camera = false;
-  bool camera_gives_images = false;       ///< frames carry images (else observations only)
+  bool camera_gives_images = false;  ///< frames carry images (else observations only)
   bool has_rig = false;
-  double rig_max_deflection_mm = 0.0;     ///< largest deflection the rig stage can impose
+  double rig_max_deflection_mm = 0.0;  ///< largest deflection the rig stage can impose
   double load_cell_resolution_n = 0.0;
-  std::string description;                ///< human: "mock: medium tube, observations"
+  std::string description;  ///< human: "mock: medium tube, observations"
 };
 
 struct PressureLimits {
@@ -153,8 +154,8 @@ class Driver {
   virtual Result<double> do_read_pressure_kpa() = 0;
   virtual Status do_vent() = 0;
   virtual Result<Frame> do_capture() = 0;
-  virtual Status do_rig_move_to_mm(double deflection_mm);   ///< default: "NO_RIG"
-  virtual Result<double> do_rig_read_force_n();             ///< default: "NO_RIG"
+  virtual Status do_rig_move_to_mm(double deflection_mm);  ///< default: "NO_RIG"
+  virtual Result<double> do_rig_read_force_n();            ///< default: "NO_RIG"
 
  private:
   Status check_active_locked() const;

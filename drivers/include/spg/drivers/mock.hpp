@@ -38,47 +38,47 @@ enum class MockClockMode { kScaled, kStepped };
 
 /// Every field is a parameter key of the same name (docs/drivers.md lists them with defaults).
 struct MockConfig {
-  double time_scale = 1.0;             ///< simulated seconds per real second
+  double time_scale = 1.0;  ///< simulated seconds per real second
   MockClockMode clock = MockClockMode::kScaled;
   unsigned seed = 1;
   // Regulator.
   double min_pressure_kpa = 0.0;
   double max_pressure_kpa = 100.0;
   double pressure_resolution_kpa = 0.1;
-  double pressure_tau_s = 0.3;         ///< first-order time constant
-  double pressure_noise_kpa = 0.1;     ///< 1-sigma sensor noise
+  double pressure_tau_s = 0.3;      ///< first-order time constant
+  double pressure_noise_kpa = 0.1;  ///< 1-sigma sensor noise
   // SPAs.
-  std::string model_file;              ///< SpaModel text file; empty: default_srt_m3064_model()
-  double left_force_scale = 1.0;       ///< F_left = scale * F_model + offset
+  std::string model_file;         ///< SpaModel text file; empty: default_srt_m3064_model()
+  double left_force_scale = 1.0;  ///< F_left = scale * F_model + offset
   double left_force_offset_n = 0.0;
   double right_force_scale = 1.0;
   double right_force_offset_n = 0.0;
   // Object.
   MockObject object = MockObject::kMedium;
   double object_width_mm = 20.9;
-  double gap_mm = 1.4;                 ///< rest gap G per side (same both sides)
+  double gap_mm = 1.4;  ///< rest gap G per side (same both sides)
   double spring_stiffness_n_per_mm = 0.5;
   double rest_tip_distance_mm = 23.7;  ///< used only when object = none
   // Camera.
   MockCamera camera = MockCamera::kObservations;
-  double depth_mm = 190.0;             ///< tips' depth in camera 1
-  double pixel_noise_px = 0.1;         ///< 1-sigma, observations and rendered images
-  double image_noise = 2.0;            ///< grey-level noise of rendered images (1-sigma)
+  double depth_mm = 190.0;                ///< tips' depth in camera 1
+  double pixel_noise_px = 0.1;            ///< 1-sigma, observations and rendered images
+  double image_noise = 2.0;               ///< grey-level noise of rendered images (1-sigma)
   double occlusion_deformation_mm = 4.0;  ///< tips sink into the object beyond this deformation
-  std::string calibration_file;        ///< empty: vision::study_calibration()
+  std::string calibration_file;           ///< empty: vision::study_calibration()
   // Rig.
   bool rig = true;
   std::string rig_side = "left";
   double rig_max_deflection_mm = 10.0;
   double rig_speed_mm_per_s = 2.0;
-  double load_cell_noise_n = 0.002;    ///< 1-sigma
+  double load_cell_noise_n = 0.002;  ///< 1-sigma
   double load_cell_resolution_n = 0.001;
   // Faults present from the start.
   bool fault_camera_lost = false;
   bool fault_sensor_stuck = false;
-  double fault_leak_kpa_per_s = 0.0;   ///< pressure sags at this rate after reaching the command
-  double fault_slow_settling = 1.0;    ///< factor on the time constant
-  double fault_rig_stall_mm = kNaN;    ///< the stage stalls at this deflection
+  double fault_leak_kpa_per_s = 0.0;  ///< pressure sags at this rate after reaching the command
+  double fault_slow_settling = 1.0;   ///< factor on the time constant
+  double fault_rig_stall_mm = kNaN;   ///< the stage stalls at this deflection
 
   /// Throws InvalidArgument ("UNKNOWN_PARAMETER", "INVALID_PARAMETER") naming the key.
   static MockConfig from_params(const DriverParams& params);
@@ -93,22 +93,22 @@ struct MockSideTruth {
   double force_n = 0.0;         ///< SPA tip force (= object force when touching)
   double deformation_mm = 0.0;  ///< delta_O = deflection - gap when touching, else 0
   bool touching = false;
-  bool at_midline = false;      ///< motion bounded by the midline
+  bool at_midline = false;  ///< motion bounded by the midline
   double gap_mm = 0.0;
-  cv::Vec3d tip_mm;             ///< in camera 1's frame
-  cv::Vec3d edge_mm;            ///< object's outer edge on this side (deformed)
+  cv::Vec3d tip_mm;   ///< in camera 1's frame
+  cv::Vec3d edge_mm;  ///< object's outer edge on this side (deformed)
 };
 
 struct MockTruth {
   double sim_time_s = 0.0;
   double commanded_kpa = 0.0;
   double true_pressure_kpa = 0.0;
-  double object_width_mm = kNaN;     ///< NaN without object
+  double object_width_mm = kNaN;  ///< NaN without object
   double rest_tip_distance_mm = 0.0;
   double tip_distance_mm = 0.0;
   MockSideTruth left;
   MockSideTruth right;
-  double rig_position_mm = kNaN;     ///< NaN: stage not engaged
+  double rig_position_mm = kNaN;  ///< NaN: stage not engaged
 };
 
 class MockDriver final : public Driver {

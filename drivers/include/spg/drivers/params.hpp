@@ -23,8 +23,8 @@ class DriverParams {
   std::string get_string(const std::string& key, const std::string& fallback) const;
   std::string require_string(const std::string& key) const;
   /// Finite number; optional bounds checked ("INVALID_PARAMETER" naming key, value and range).
-  double get_double(const std::string& key, double fallback,
-                    double min = -1e300, double max = 1e300) const;
+  double get_double(const std::string& key, double fallback, double min = -1e300,
+                    double max = 1e300) const;
   long get_int(const std::string& key, long fallback, long min = -(1L << 62),
                long max = 1L << 62) const;
   /// true/false/1/0/yes/no/on/off.

@@ -44,8 +44,7 @@ struct ReplayStep {
 /// Parses the CSV recording format. Throws InvalidArgument ("BAD_RECORDING") with the line number.
 std::vector<ReplayStep> parse_replay_csv(const std::string& text);
 /// Writes the CSV recording format (with edge columns when any observation has edges).
-std::string write_replay_csv(const std::vector<ReplayStep>& steps,
-                             const std::string& comment = {});
+std::string write_replay_csv(const std::vector<ReplayStep>& steps, const std::string& comment = {});
 
 class ReplayDriver final : public Driver {
  public:

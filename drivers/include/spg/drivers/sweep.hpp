@@ -1,6 +1,6 @@
 #pragma once
-// The procedures that drive the hardware: the stiffness-sensing sweep (method.md section 4, step 1-3)
-// and the SPA calibration on the rig (section 3). Used by the daemon and the tests.
+// The procedures that drive the hardware: the stiffness-sensing sweep (method.md section 4, step
+// 1-3) and the SPA calibration on the rig (section 3). Used by the daemon and the tests.
 //
 // Both vent on completion, on cancel and on every error. Failures are exceptions from
 // spg/core/error.hpp with stable reasons:
@@ -25,10 +25,10 @@ namespace spg::drivers {
 
 /// When is the pressure "at steady state". Times are in the driver's clock (Driver::now_ns).
 struct SettleRule {
-  double tolerance_kpa = 0.5;    ///< |read - command| within this ...
-  int consecutive_reads = 5;     ///< ... for this many reads in a row
+  double tolerance_kpa = 0.5;  ///< |read - command| within this ...
+  int consecutive_reads = 5;   ///< ... for this many reads in a row
   double poll_interval_s = 0.02;
-  double timeout_s = 5.0;        ///< else SETTLE_TIMEOUT
+  double timeout_s = 5.0;  ///< else SETTLE_TIMEOUT
   /// After the command moved by more than 2 tolerances, this many reads identical to the first
   /// one: PRESSURE_SENSOR_STUCK.
   int stuck_reads = 25;
@@ -37,7 +37,7 @@ struct SettleRule {
   /// Once settled, wait this long before going on (the regulator's last approach inside the band
   /// and the SPA's mechanical settling; without it the capture sees the band's edge).
   double dwell_s = 0.5;
-  double hold_check_s = 0.5;     ///< after the capture, the pressure is read again after this
+  double hold_check_s = 0.5;  ///< after the capture, the pressure is read again after this
 };
 
 struct SweepPlan {
@@ -51,10 +51,10 @@ struct SweepPlan {
 };
 
 struct SweepProgress {
-  int step = 0;           ///< 0-based; -1 for the rest frame
+  int step = 0;  ///< 0-based; -1 for the rest frame
   int steps = 0;
   double pressure_kpa = 0.0;
-  std::string phase;      ///< "rest", "settle", "capture", "release", "done"
+  std::string phase;  ///< "rest", "settle", "capture", "release", "done"
 };
 
 /// One step as measured.
@@ -64,26 +64,26 @@ struct SweepFrame {
   double settle_time_s = kNaN;          ///< driver time from command to settled
   int64_t stamp_ns = 0;                 ///< of the (last) frame
   bool valid = false;
-  std::string reason;                   ///< vision's rejection reason when !valid
+  std::string reason;  ///< vision's rejection reason when !valid
   std::string detail;
   vision::FrameMeasurement measurement;
   vision::SideDeflection deflection;
 };
 
 struct SweepResult {
-  SensingInput input;                  ///< ready for spg::sense_stiffness
-  vision::FrameMeasurement rest;       ///< the (averaged) 0 kPa frame
-  vision::GapEstimate gaps;            ///< from the rest frame's edges (NaN without edges)
-  std::string gap_source;              ///< "edges", "plan_width", "driver_width"
-  std::vector<SweepFrame> frames;      ///< one per planned pressure, in plan order
-  double duration_s = 0.0;             ///< driver time
+  SensingInput input;              ///< ready for spg::sense_stiffness
+  vision::FrameMeasurement rest;   ///< the (averaged) 0 kPa frame
+  vision::GapEstimate gaps;        ///< from the rest frame's edges (NaN without edges)
+  std::string gap_source;          ///< "edges", "plan_width", "driver_width"
+  std::vector<SweepFrame> frames;  ///< one per planned pressure, in plan order
+  double duration_s = 0.0;         ///< driver time
 };
 
 using CancelFn = std::function<bool()>;
 
 /// Runs the sensing sweep. The driver must be active and have a camera.
-SweepResult run_sweep(Driver& driver, const vision::StereoPipeline& pipeline,
-                      const SweepPlan& plan, const CancelFn& cancelled,
+SweepResult run_sweep(Driver& driver, const vision::StereoPipeline& pipeline, const SweepPlan& plan,
+                      const CancelFn& cancelled,
                       const std::function<void(const SweepProgress&)>& progress = {});
 
 /// Commands a pressure and waits until the rule says it is steady. Returns the mean settled read.
@@ -96,8 +96,8 @@ struct RigCalibrationPlan {
   std::vector<double> pressures_kpa = {10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
   std::vector<double> deflections_mm;  ///< empty: 0..8 mm in 0.2 mm steps (the study's grid)
   SettleRule settle;
-  double dwell_s = 0.2;                ///< after each stage move, before reading
-  int reads_per_point = 1;             ///< load-cell reads averaged per point
+  double dwell_s = 0.2;     ///< after each stage move, before reading
+  int reads_per_point = 1;  ///< load-cell reads averaged per point
 };
 
 struct RigProgress {
