@@ -6,7 +6,8 @@ target_link_libraries(spg-telemetry-testpub PRIVATE spg_telemetry CLI11::CLI11 s
 add_library(spg_ddstest_proc STATIC proc.cpp)
 target_link_libraries(spg_ddstest_proc PRIVATE spg_warnings)
 
-add_executable(spg-telemetry-systest systest_main.cpp scenarios_stream.cpp scenarios_late.cpp)
+add_executable(spg-telemetry-systest systest_main.cpp scenarios_stream.cpp scenarios_late.cpp
+  scenarios_daemon.cpp)
 target_link_libraries(spg-telemetry-systest PRIVATE spg_ddstest_proc spg_warnings)
 
 set(SPG_DDS_LOOPBACK_XML ${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml)
@@ -18,6 +19,18 @@ foreach(scenario fanout late-joiner two-grippers bad-config)
                    $<TARGET_FILE:spg-telemetry> ${SPG_DDS_LOOPBACK_XML} ${SPG_DDS_SCRATCH})
   set_tests_properties(dds.telemetry.${scenario} PROPERTIES LABELS integration TIMEOUT 300)
 endforeach()
+
+# With the real daemon, when it is part of the build: its sweep on DDS, and a bad DDS config that
+# leaves the gRPC API up.
+if(TARGET spgd AND TARGET spgctl)
+  foreach(scenario daemon-sweep daemon-bad-dds)
+    add_test(NAME dds.telemetry.${scenario}
+             COMMAND spg-telemetry-systest ${scenario} $<TARGET_FILE:spg-telemetry-testpub>
+                     $<TARGET_FILE:spg-telemetry> ${SPG_DDS_LOOPBACK_XML} ${SPG_DDS_SCRATCH}
+                     $<TARGET_FILE:spgd> $<TARGET_FILE:spgctl>)
+    set_tests_properties(dds.telemetry.${scenario} PROPERTIES LABELS integration TIMEOUT 400)
+  endforeach()
+endif()
 
 # In-process: the library reports failures as values and never throws.
 add_executable(spg-telemetry-unit publisher_test.cpp)

@@ -100,6 +100,26 @@ int bad_config(const Env& env) {
       c, env, "domain-out-of-range",
       {env.testpub, "--config", env.config, "--domain", "500", "--sweeps", "0", "--warmup", "0"},
       "out of range");
+  // Positive control: the shipped cell example, its example addresses (192.168.10.x) and tag
+  // swapped for loopback and this run's, is accepted and publishes.
+  std::string cell = read_text(env.loopback.substr(0, env.loopback.rfind('/') + 1) +
+                               "cyclonedds-cell-example.xml");
+  for (size_t at; (at = cell.find("\"192.168.10.")) != std::string::npos;) {
+    cell.replace(at + 1, cell.find('"', at + 1) - at - 1, "127.0.0.1");
+  }
+  const size_t tag = cell.find("<Tag>cell-A</Tag>");
+  c.check(tag != std::string::npos, "cell example has its example tag");
+  if (tag != std::string::npos) {
+    cell.replace(tag, 17, "<Tag>" + unique_tag("spg-cell") + "</Tag>");
+  }
+  const std::string cell_path = env.dir + "/cell-on-loopback.xml";
+  write_text(cell_path, cell);
+  const ChildExit ce = wait_child(spawn({env.testpub, "--config", cell_path, "--sweeps", "0",
+                                         "--warmup", "0.2", "--linger", "0"},
+                                        env.config, env.dir + "/cell.out", env.dir + "/cell.err"),
+                                  30);
+  c.check(ce.exited && ce.code == 0 && json_num(read_text(env.dir + "/cell.out"), "states") > 0,
+          "cell example (on loopback) is accepted and publishes: " + describe(ce));
   expect_reported(c, env, "client-missing-file",
                   {env.client, "--config", missing, "--duration", "1"},
                   "cannot read Cyclone DDS config");

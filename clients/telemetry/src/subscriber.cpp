@@ -157,6 +157,9 @@ uint64_t drain(Stream* s, const Options& o) {
 
 int run_subscriber(const Options& o) {
   using Clock = std::chrono::steady_clock;
+  if (!o.quiet) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as soon as it came, also into a pipe
+  }
   SignalTrigger::block_signals();  // before DDS starts its threads, so they inherit the mask
   std::string error;
   spg::dds::DdsParticipant dds;
