@@ -207,3 +207,52 @@ TEST_F(ServiceTest, OpenLoopGraspByDeformationIsNearTheTruth) {
 
 }  // namespace
 }  // namespace spg::server::testing
+
+namespace spg::server::testing {
+namespace {
+
+TEST_F(ServiceTest, FitsAModelOnTheMocksRig) {
+  v1::FitSPAModelRequest req;
+  auto* g = req.mutable_rig_grid();
+  g->set_deflection_start_mm(0);
+  g->set_deflection_stop_mm(4);
+  g->set_deflection_step_mm(1);
+  g->set_pressure_start_kpa(20);
+  g->set_pressure_stop_kpa(60);
+  g->set_pressure_step_kpa(20);
+  req.set_activate(true);
+  v1::FitSPAModelResponse r;
+  auto c = ctx();
+  const grpc::Status s = stub_->FitSPAModel(c.get(), req, &r);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(r.model().source(), "rig");
+  ASSERT_EQ(r.model().lines_size(), 3);
+  EXPECT_DOUBLE_EQ(r.model().lines(0).pressure_kpa(), 20.0);
+  EXPECT_DOUBLE_EQ(r.model().lines(2).pressure_kpa(), 60.0);
+  for (const auto& l : r.model().lines()) EXPECT_LT(l.slope_n_per_mm(), 0.0);
+  EXPECT_EQ(state().active_model_id(), r.model().id());
+  EXPECT_DOUBLE_EQ(state().commanded_pressure_kpa(), 0.0);
+
+  v1::FitSPAModelRequest bad = req;
+  bad.mutable_rig_grid()->set_deflection_step_mm(-1);
+  auto c2 = ctx();
+  EXPECT_EQ(stub_->FitSPAModel(c2.get(), bad, &r).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(detail_of(*c2).field(), "rig_grid.deflection_step_mm");
+}
+
+TEST_F(ServiceTest, ClosedLoopGraspByDeformation) {
+  sense_ok();
+  v1::GraspRequest g;
+  g.set_target_deformation_mm(1.5);
+  g.set_closed_loop(true);
+  v1::GraspResponse r;
+  auto c = ctx();
+  const grpc::Status s = stub_->Grasp(c.get(), g, &r);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(r.outcome(), v1::GRASP_OUTCOME_CONVERGED);
+  const auto truth = state().mock_truth();
+  EXPECT_NEAR(0.5 * (truth.left_deformation_mm() + truth.right_deformation_mm()), 1.5, 0.3);
+}
+
+}  // namespace
+}  // namespace spg::server::testing

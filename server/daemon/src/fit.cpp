@@ -58,13 +58,17 @@ v1::FitSPAModelResponse Controller::fit_model(const v1::FitSPAModelRequest& requ
 namespace spg::server {
 namespace {
 
-std::vector<double> grid(const std::string& name, double start, double stop, double step) {
-  require_non_negative(name + "_start", start);
-  require_finite(name + "_stop", stop);
-  require_positive(name + "_step", step);
-  if (stop < start) throw InvalidField(name + "_stop", "EMPTY_GRID", name + "_stop is below the start");
+/// Inclusive grid; `name` is the field prefix, `unit` its unit suffix ("mm", "kpa").
+std::vector<double> grid(const std::string& name, const std::string& unit, double start,
+                         double stop, double step) {
+  const std::string f0 = name + "_start_" + unit, f1 = name + "_stop_" + unit,
+                    fs = name + "_step_" + unit;
+  require_non_negative(f0, start);
+  require_finite(f1, stop);
+  require_positive(fs, step);
+  if (stop < start) throw InvalidField(f1, "EMPTY_GRID", f1 + " is below " + f0);
   const double n = std::floor((stop - start) / step + 1e-9) + 1;
-  if (n > 1000) throw InvalidField(name + "_step", "GRID_TOO_LARGE", "more than 1000 grid values");
+  if (n > 1000) throw InvalidField(fs, "GRID_TOO_LARGE", "more than 1000 grid values");
   std::vector<double> v;
   for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(start + i * step);
   return v;
@@ -82,10 +86,10 @@ std::vector<CalibrationPoint> Controller::rig_points(const v1::RigGrid& g, const
                                                      const Op& op) {
   drivers::RigCalibrationPlan plan;
   if (!all_zero(g)) {
-    plan.deflections_mm = grid("rig_grid.deflection", g.deflection_start_mm(),
+    plan.deflections_mm = grid("rig_grid.deflection", "mm", g.deflection_start_mm(),
                                g.deflection_stop_mm(), g.deflection_step_mm());
-    plan.pressures_kpa = grid("rig_grid.pressure", g.pressure_start_kpa(), g.pressure_stop_kpa(),
-                              g.pressure_step_kpa());
+    plan.pressures_kpa = grid("rig_grid.pressure", "kpa", g.pressure_start_kpa(),
+                              g.pressure_stop_kpa(), g.pressure_step_kpa());
     for (double p : plan.pressures_kpa)
       require_in_range("rig_grid.pressure_stop_kpa", p, config_.safety.min_pressure_kpa,
                        config_.safety.max_pressure_kpa, "PRESSURE_OUT_OF_RANGE");
