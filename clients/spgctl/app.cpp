@@ -20,7 +20,9 @@ const client::Client& Context::client() {
 
 void Context::print(const google::protobuf::Message& message, const std::function<void()>& human) {
   if (global.json) {
-    out << to_json(message);
+    const std::string json = to_json(message);
+    out << json;
+    if (json.empty() || json.back() != '\n') out << '\n';
   } else {
     human();
   }

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -103,12 +104,21 @@ std::string write_plot_files(const std::string& dir, const v1::StiffnessProfile&
              << " using 1:4:5 with yerrorbars pt 7 lc 7 title "
              << quoted("sensed k_O (smoothed, 1 sigma)");
 
+  // Show the sensed range with some of the templates beyond it (they reach far larger forces).
+  double max_deformation = 0.0;
+  for (const auto& c : profile.curve()) {
+    if (std::isfinite(c.deformation_mm())) {
+      max_deformation = std::max(max_deformation, c.deformation_mm());
+    }
+  }
+  const double x_max = max_deformation > 0.0 ? 1.5 * max_deformation + 0.5 : 6.0;
+
   const std::string script = dir + "/plot.gp";
   auto out = open_out(script);
   out << "set terminal pngcairo size 1000,900 noenhanced font 'sans,10'\n"
       << "set output " << quoted(png) << "\n"
       << "set datafile missing 'NaN'\n"
-      << "set grid\nset key top left\n"
+      << "set grid\nset key top left\nset xrange [0:" << x_max << "]\n"
       << "set multiplot layout 2,1 title " << quoted("stiffness profile " + label) << "\n"
       << "set xlabel 'deformation delta_O (mm)'\nset ylabel 'force F_O (N)'\n"
       << "plot " << force_plot.str() << "\n"

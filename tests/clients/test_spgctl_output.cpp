@@ -107,6 +107,11 @@ TEST(SpgctlErrors, DescribeFoldsTheReasonPrefixIn) {
   // Without the trailer the reason is still shown once.
   const spg::client::RpcError bare(grpc::StatusCode::ABORTED, "[MOTION_IN_PROGRESS] busy", {});
   EXPECT_EQ(spg::client::describe(bare), "ABORTED: MOTION_IN_PROGRESS: busy");
+  detail.set_field("target_force_n");
+  const spg::client::RpcError with_field(
+      grpc::StatusCode::OUT_OF_RANGE, "[TARGET_UNREACHABLE] force 50 N is beyond 0..2 N", detail);
+  EXPECT_EQ(spg::client::describe(with_field),
+            "OUT_OF_RANGE: TARGET_UNREACHABLE: force 50 N is beyond 0..2 N (field target_force_n)");
   const spg::client::RpcError plain(grpc::StatusCode::UNAVAILABLE, "connection refused", {});
   EXPECT_EQ(spg::client::describe(plain), "UNAVAILABLE: connection refused");
 }

@@ -15,7 +15,7 @@ constexpr double kDeflectionTolMm = 0.25;   // per step, sensed vs true tip defl
 constexpr double kForceTolN = 0.10;         // per step, sensed vs true force
 constexpr double kGapTolMm = 0.30;          // sensed vs configured gap
 constexpr double kWidthTolMm = 0.50;        // sensed vs configured object width
-constexpr double kOcclusionMm = 3.8;        // tips sink into the tube beyond ~4 mm: no accuracy check
+constexpr double kOcclusionMm = 3.8;        // tips sink into the tube beyond ~4 mm: not checked
 constexpr double kModelMaxDeflectionMm = 10.0;
 // Grasps. Open loop inherits the profile's errors (the study saw up to 0.5 mm and 0.9 N);
 // closed loop must reach the 0.05 N on force.

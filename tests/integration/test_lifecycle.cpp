@@ -17,9 +17,9 @@ namespace {
 using namespace std::chrono_literals;
 using client::RpcError;
 
-// A slow mock (1 simulated second per real second): a full sweep lasts far longer than any
+// A slow mock (5 simulated seconds per real second, a full sweep ~20 s): far longer than any
 // call below needs to see it running.
-constexpr double kSlow = 1.0;
+constexpr double kSlow = 5.0;
 
 /// Polls GetState (bounded: at most ~30 s) until `pred` holds; returns the last state.
 template <class Pred>

@@ -33,6 +33,9 @@ MockTruth::MockTruth(const std::map<std::string, std::string>& driver_params) {
   drivers::DriverParams params;
   for (const auto& kv : driver_params) params.set(kv.first, kv.second);
   mock_ = std::make_unique<drivers::MockDriver>(drivers::MockConfig::from_params(params));
+  // configure() loads the SPA model and the object; the equilibrium needs nothing more.
+  const auto status = mock_->configure();
+  if (!status.ok) throw std::runtime_error("mock truth: configure failed: " + status.detail);
 }
 
 MockTruth::~MockTruth() = default;

@@ -72,6 +72,8 @@ std::string describe(const RpcError& error) {
   const std::string& reason = error.reason().empty() ? prefix : error.reason();
   if (!reason.empty()) text += ": " + reason;
   if (!message.empty()) text += ": " + message;
+  const std::string& field = error.detail().field();
+  if (!field.empty() && message.find(field) == std::string::npos) text += " (field " + field + ")";
   return text;
 }
 

@@ -38,7 +38,8 @@ class RpcError : public std::runtime_error {
   v1::ErrorDetail detail_;
 };
 
-/// "CODE: REASON: text" for people (the "[REASON] " prefix of the message folded in).
+/// "CODE: REASON: text (field F)" for people: the "[REASON] " prefix of the message folded in,
+/// the request field at fault appended when the text does not name it.
 std::string describe(const RpcError& error);
 
 struct ClientOptions {
