@@ -7,15 +7,19 @@
 #
 #   bash deploy/demo.sh            # results in a fresh folder under ${TMPDIR:-/tmp}
 #   SPG_DEMO_OUT=dir bash deploy/demo.sh
+#   SPG_DEMO_BUILD_DIR=build/x bash deploy/demo.sh   # use an existing build, skip set-up and build
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
 
-bash deploy/setup.sh
-cmake --preset default
-cmake --build --preset default
-
-build="$root/build/default"
+if [ -n "${SPG_DEMO_BUILD_DIR:-}" ]; then
+  build="$(cd "$SPG_DEMO_BUILD_DIR" && pwd)"   # an existing build: no set-up, no build
+else
+  bash deploy/setup.sh
+  cmake --preset default
+  cmake --build --preset default
+  build="$root/build/default"
+fi
 spgd="$build/server/daemon/spgd"
 spgctl="$build/clients/spgctl/spgctl"
 for exe in "$spgd" "$spgctl"; do

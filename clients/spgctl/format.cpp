@@ -1,6 +1,8 @@
 #include "format.hpp"
 
+#include <algorithm>
 #include <ctime>
+#include <map>
 
 #include "output.hpp"
 
@@ -60,12 +62,29 @@ void print_rejected(std::ostream& out,
                     const google::protobuf::RepeatedPtrField<v1::RejectedPoint>& points) {
   out << "rejected points: " << points.size() << '\n';
   if (points.empty()) return;
+  // Zero forces (the actuator no longer reaches the load cell) are many: one line per pressure.
+  std::map<double, std::pair<double, double>> no_contact;  // pressure -> deflection range
+  for (const auto& p : points) {
+    if (p.reason() != "NO_CONTACT") continue;
+    auto it = no_contact.find(p.pressure_kpa());
+    if (it == no_contact.end()) {
+      no_contact[p.pressure_kpa()] = {p.deflection_mm(), p.deflection_mm()};
+    } else {
+      it->second.first = std::min(it->second.first, p.deflection_mm());
+      it->second.second = std::max(it->second.second, p.deflection_mm());
+    }
+  }
+  for (const auto& [pressure, range] : no_contact) {
+    out << "  NO_CONTACT at " << num(pressure, 1) << " kPa: zero force over " << num(range.first, 2)
+        << ".." << num(range.second, 2) << " mm\n";
+  }
   Table table({"deflection_mm", "pressure_kpa", "force_n", "reason", "detail"});
   for (const auto& p : points) {
+    if (p.reason() == "NO_CONTACT") continue;
     table.add({num(p.deflection_mm(), 2), num(p.pressure_kpa(), 1), num(p.force_n(), 3), p.reason(),
                p.detail()});
   }
-  table.print(out);
+  if (!table.empty()) table.print(out);
 }
 
 void print_profile(std::ostream& out, const v1::StiffnessProfile& profile) {
