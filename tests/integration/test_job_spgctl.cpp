@@ -95,6 +95,28 @@ TEST_P(JobSpgctl, FitSenseClassifyGraspPlotRelease) {
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }
 
+TEST(RigSpgctl, FitModelByTheCalibrationRigRecoversTheMocksActuator) {
+  TempDir dir("spg-ctl-rig");
+  const auto options = DaemonOptions::for_object("none");
+  Daemon daemon(dir.path(), options);
+  const MockTruth truth(options.driver);
+  const Spgctl ctl(daemon.address(), dir.path());
+  const auto fit = ctl.call<v1::FitSPAModelResponse>(
+      {"fit-model", "--rig", "--deflections", "0", "6", "1", "--pressures", "20", "100", "20",
+       "--name", "rig"});
+  EXPECT_EQ(fit.model().source(), "rig");
+  EXPECT_FALSE(fit.model().active()) << "not asked to activate";
+  ASSERT_EQ(fit.model().lines_size(), 5);
+  for (const auto& line : fit.model().lines()) {
+    const double p = line.pressure_kpa();
+    const double b = truth.model_force_n(0.0, p);
+    const double a = (truth.model_force_n(5.0, p) - b) / 5.0;
+    // The load cell reads with 0.002 N noise and 0.001 N resolution.
+    EXPECT_NEAR(line.intercept_n(), b, 0.01) << p << " kPa";
+    EXPECT_NEAR(line.slope_n_per_mm(), a, 0.003) << p << " kPa";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Tubes, JobSpgctl, ::testing::Values("thin", "slim", "medium", "thick"));
 
 }  // namespace

@@ -55,6 +55,9 @@ Equilibrium MockTruth::at(double pressure_kpa) const {
 
 double MockTruth::gap_mm() const { return mock_->config().gap_mm; }
 double MockTruth::object_width_mm() const { return mock_->config().object_width_mm; }
+double MockTruth::model_force_n(double deflection_mm, double pressure_kpa) const {
+  return mock_->model().force_n(deflection_mm, pressure_kpa);
+}
 
 double Curve::at(double xq) const {
   if (x.empty() || !(xq >= x.front() && xq <= x.back())) return NAN;

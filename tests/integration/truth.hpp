@@ -32,6 +32,8 @@ class MockTruth {
   Equilibrium at(double pressure_kpa) const;
   double gap_mm() const;
   double object_width_mm() const;
+  /// Tip force of the SPA model the mock's actuators follow (before per-side scale and offset).
+  double model_force_n(double deflection_mm, double pressure_kpa) const;
 
  private:
   std::unique_ptr<drivers::MockDriver> mock_;
