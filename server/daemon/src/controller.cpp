@@ -53,11 +53,22 @@ v1::ReleaseResponse Controller::release(const CallContext& ctx) {
   return logged("Release", ctx, [&](Op& op) {
     auto motion = owner_.begin("Release", op.id);
     motion.vent();
+    // Report the pressure once it has fallen: wait for 0 kPa with the normal settle rule.
+    drivers::settle_at(driver_, 0.0, configured_settle_rule(),
+                       [&] { return ctx.cancelled() || motion.stopped(); });
     v1::ReleaseResponse r;
     const auto p = driver_.read_pressure_kpa();
     r.set_pressure_kpa(p.ok() ? p.value : drivers::kNaN);
     return r;
   });
+}
+
+drivers::SettleRule Controller::configured_settle_rule() const {
+  drivers::SettleRule rule;
+  rule.tolerance_kpa = config_.sensing.settle_tolerance_kpa;
+  rule.consecutive_reads = static_cast<int>(config_.sensing.settle_consecutive_reads);
+  rule.timeout_s = config_.sensing.settle_timeout_ms / 1000.0;
+  return rule;
 }
 
 v1::GripperState Controller::state() const {

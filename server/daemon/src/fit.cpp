@@ -94,9 +94,7 @@ std::vector<CalibrationPoint> Controller::rig_points(const v1::RigGrid& g, const
       require_in_range("rig_grid.pressure_stop_kpa", p, config_.safety.min_pressure_kpa,
                        config_.safety.max_pressure_kpa, "PRESSURE_OUT_OF_RANGE");
   }
-  plan.settle.tolerance_kpa = config_.sensing.settle_tolerance_kpa;
-  plan.settle.consecutive_reads = static_cast<int>(config_.sensing.settle_consecutive_reads);
-  plan.settle.timeout_s = config_.sensing.settle_timeout_ms / 1000.0;
+  plan.settle = configured_settle_rule();
   if (!driver_.capabilities().has_rig)
     throw FailedPrecondition("NO_RIG", "the driver has no calibration rig");
 

@@ -137,10 +137,7 @@ v1::GraspResponse Controller::grasp(const v1::GraspRequest& request, const CallC
 
     auto motion = owner_.begin("Grasp", op.id);
     const auto cancelled = [&] { return ctx.cancelled() || motion.stopped(); };
-    drivers::SettleRule rule;
-    rule.tolerance_kpa = config_.sensing.settle_tolerance_kpa;
-    rule.consecutive_reads = static_cast<int>(config_.sensing.settle_consecutive_reads);
-    rule.timeout_s = config_.sensing.settle_timeout_ms / 1000.0;
+    const drivers::SettleRule rule = configured_settle_rule();
     const int frames = static_cast<int>(config_.sensing.frames_per_step);
     try {
       std::optional<vision::DeflectionEstimator> estimator;

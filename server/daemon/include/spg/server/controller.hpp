@@ -11,6 +11,7 @@
 #include "spg/core/sensing.hpp"
 #include "spg/core/spa_model.hpp"
 #include "spg/drivers/driver.hpp"
+#include "spg/drivers/sweep.hpp"
 #include "spg/server/actuation.hpp"
 #include "spg/server/config.hpp"
 #include "spg/server/storage.hpp"
@@ -70,6 +71,8 @@ class Controller {
 
   StiffnessProfile run_sensing(const v1::SenseStiffnessRequest& request, const CallContext& ctx,
                                ActuationOwner::Motion& motion, const GripperModel& model);
+  /// The configured settle rule (sensing.settle_*), used by every motion that waits for pressure.
+  drivers::SettleRule configured_settle_rule() const;
   std::vector<CalibrationPoint> rig_points(const v1::RigGrid& grid, const CallContext& ctx,
                                            const Op& op);
 
