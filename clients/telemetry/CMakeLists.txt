@@ -3,4 +3,6 @@ add_executable(spg-telemetry src/main.cpp src/format.cpp src/json.cpp src/stream
   src/subscriber.cpp)
 target_link_libraries(spg-telemetry PRIVATE spg_dds_support CLI11::CLI11 Threads::Threads
   spg_warnings)
+target_compile_definitions(spg-telemetry PRIVATE
+  SPG_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml")
 install(TARGETS spg-telemetry RUNTIME DESTINATION bin)

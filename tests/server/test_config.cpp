@@ -73,6 +73,7 @@ TEST(Config, ErrorsNameTheKey) {
             "safety.max_pressure_kpa");
   EXPECT_EQ(key_of_error("safety: {max_sweep_steps: 2.5}"), "safety.max_sweep_steps");
   EXPECT_EQ(key_of_error("telemetry: {enabled: maybe}"), "telemetry.enabled");
+  EXPECT_EQ(key_of_error("telemetry: {enabled: true}"), "telemetry.config");
   EXPECT_EQ(key_of_error("telemetry: {state_rate_hz: -1}"), "telemetry.state_rate_hz");
   EXPECT_EQ(key_of_error("log: {level: loud}"), "log.level");
   EXPECT_EQ(key_of_error("listne: 127.0.0.1:1"), "listne");

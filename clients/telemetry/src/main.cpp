@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "subscriber.hpp"
@@ -27,9 +28,13 @@ int run(int argc, char** argv) {
   app.add_option("--idle-timeout", o.idle_s, "Stop S seconds after the last sample")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--config,-c", o.config_path,
-                 "Cyclone DDS XML config file (default: CYCLONEDDS_URI or Cyclone's default)");
+                 "Cyclone DDS XML config file (default: CYCLONEDDS_URI if set, else the shipped "
+                 "loopback-only " SPG_DEFAULT_DDS_CONFIG ")");
   app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
+  // Never fall back to Cyclone's own default (every interface, multicast).
+  if (o.config_path.empty() && std::getenv("CYCLONEDDS_URI") == nullptr)
+    o.config_path = SPG_DEFAULT_DDS_CONFIG;
   if (!topics.empty()) {
     o.topics.clear();
     for (const auto& t : topics) {

@@ -172,6 +172,11 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
   t.domain_id = count(tel, "telemetry", "domain_id", t.domain_id, 0, 232);
   t.cyclone_config = resolve(scalar<std::string>(tel, "telemetry", "config", ""), base_dir);
   t.state_rate_hz = number(tel, "telemetry", "state_rate_hz", t.state_rate_hz, 0.1, 1000);
+  // Without a config file Cyclone DDS would pick any interface and multicast: never by default.
+  if (t.enabled && t.cyclone_config.empty())
+    throw ConfigError("telemetry.config",
+                      "required when telemetry is enabled (deploy/cyclonedds-loopback.xml keeps "
+                      "DDS on loopback)");
 
   const YAML::Node log = section(root, "log");
   if (log) reject_unknown(log, "log", {"level"});
