@@ -153,6 +153,11 @@ SweepResult sweep_body(Driver& driver, const vision::StereoPipeline& pipeline,
       sample.valid = false;
       sample.reason = frame.reason;
     }
+    if (progress) {
+      SweepProgress measured{i, steps, p, "measured"};
+      measured.frame = &frame;
+      progress(measured);
+    }
     out.input.samples.push_back(sample);
     out.frames.push_back(std::move(frame));
     if (plan.release_between_steps && i + 1 < steps) {

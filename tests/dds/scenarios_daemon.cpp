@@ -2,6 +2,8 @@
 // sweep appears on DDS, and a bad DDS config is reported while the gRPC API stays up.
 #include <signal.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "systest.hpp"
@@ -35,6 +37,7 @@ pid_t start_daemon(const Env& env, const std::string& yaml, std::string* address
 }
 
 ChildExit stop_daemon(pid_t pid) {
+  if (pid <= 0) return ChildExit{};  // never kill(-1)
   kill(pid, SIGTERM);
   return wait_child(pid, 60);
 }
@@ -80,6 +83,37 @@ int daemon_sweep(const Env& env) {
     sensing += json_str(l, "operation_id") == op && json_str(l, "state") != "STATE_IDLE" ? 1 : 0;
   }
   c.check(sensing > 0, "state samples carry the running operation: " + std::to_string(sensing));
+  // The controller's latest tip measurement: valid deflections in the SPA's range (0..12 mm, with
+  // the vision's noise of the 0 kPa step, 0.2 mm) and a finite positive model force once
+  // pressurised; after the final vent, unknown again. The sweep does not report a commanded
+  // pressure, hence the measured one.
+  size_t measured = 0;
+  double max_mm = 0.0, max_force = 0.0;
+  std::string implausible;  // the first valid sample out of range
+  const auto states = lines_of(out, "state");
+  for (const auto& l : states) {
+    const bool valid = l.find("\"left_deflection_valid\":true") != std::string::npos &&
+                       l.find("\"right_deflection_valid\":true") != std::string::npos;
+    const double left = json_num(l, "left_deflection_mm"), right = json_num(l, "right_deflection_mm");
+    const double force = json_num(l, "estimated_force_n");
+    if (!valid || !(json_num(l, "measured_pressure_kpa") > 0)) continue;
+    if (!(left >= -0.2 && left <= 12 && right >= -0.2 && right <= 12)) {
+      if (implausible.empty()) implausible = l;
+      continue;
+    }
+    max_mm = std::max({max_mm, left, right});
+    if (std::isfinite(force) && force > 0) {
+      ++measured;
+      max_force = std::max(max_force, force);
+    }
+  }
+  c.check(implausible.empty(), "valid deflections within 0..12 mm " + implausible);
+  c.check(measured > 0, "state samples with valid deflections and a positive force: " +
+                            std::to_string(measured) + " (max " + std::to_string(max_mm) +
+                            " mm, " + std::to_string(max_force) + " N)");
+  c.check(!states.empty() && states.back().find("\"left_deflection_valid\":false") !=
+                                 std::string::npos,
+          "after the vent the deflection is unknown");
   const auto profiles = lines_of(out, "profile");
   c.check(profiles.size() == 1 && json_str(profiles[0], "gripper_id") == kGripper &&
               !json_str(profiles[0], "profile_id").empty(),

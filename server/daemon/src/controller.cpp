@@ -37,12 +37,14 @@ void Controller::vent_now() noexcept {
   } catch (const std::exception& e) {
     spdlog::error("vent failed: {}", e.what());
   }
+  measurement_.clear();
 }
 
 v1::StopResponse Controller::stop(const CallContext& ctx) {
   return logged("Stop", ctx, [&](Op&) {
     v1::StopResponse r;
     r.set_interrupted_operation(owner_.stop());
+    measurement_.clear();
     const auto p = driver_.read_pressure_kpa();
     r.set_pressure_kpa(p.ok() ? p.value : drivers::kNaN);
     return r;
@@ -53,6 +55,7 @@ v1::ReleaseResponse Controller::release(const CallContext& ctx) {
   return logged("Release", ctx, [&](Op& op) {
     auto motion = owner_.begin("Release", op.id);
     motion.vent();
+    measurement_.clear();
     // Report the pressure once it has fallen: wait for 0 kPa with the normal settle rule.
     drivers::settle_at(driver_, 0.0, configured_settle_rule(),
                        [&] { return ctx.cancelled() || motion.stopped(); });

@@ -18,6 +18,8 @@ struct Measured {
   bool valid = false;
   std::string reason;
   double deflection_mm = kNaN;
+  double left_mm = kNaN;  ///< per side, for the telemetry snapshot
+  double right_mm = kNaN;
 };
 
 /// Captures frames until one measures valid (at most `frames`).
@@ -54,6 +56,8 @@ struct Gauge {
     }
     const vision::SideDeflection d = estimator.measure(frame);
     m.deflection_mm = per_side ? 0.5 * (d.left_mm + d.right_mm) : d.symmetric_mm;
+    m.left_mm = d.left_mm;
+    m.right_mm = d.right_mm;
     m.valid = std::isfinite(m.deflection_mm);
     if (!m.valid) m.reason = "DEFLECTION_UNKNOWN";
     return m;
@@ -155,7 +159,16 @@ v1::GraspResponse Controller::grasp(const v1::GraspRequest& request, const CallC
       drivers::settle_at(driver_, applied, rule, cancelled);
       motion.set_holding(true);
       Measured m;
-      if (estimator) m = Gauge{driver_, *pipeline_, *estimator, per_side, frames}.measure();
+      const auto note = [&] {
+        const double f = !m.valid ? kNaN
+                         : m.deflection_mm >= gap ? model_force(spa, m.deflection_mm, applied)
+                                                  : 0.0;
+        measurement_.set(m.left_mm, m.right_mm, f);
+      };
+      if (estimator) {
+        m = Gauge{driver_, *pipeline_, *estimator, per_side, frames}.measure();
+        note();
+      }
       v1::GraspOutcome outcome = v1::GRASP_OUTCOME_APPLIED;
       if (request.closed_loop()) {
         const Gauge gauge{driver_, *pipeline_, *estimator, per_side, frames};
@@ -185,6 +198,7 @@ v1::GraspResponse Controller::grasp(const v1::GraspRequest& request, const CallC
           motion.note_commanded(applied);
           drivers::settle_at(driver_, applied, rule, cancelled);
           m = gauge.measure();
+          note();
         }
       }
       response.set_applied_pressure_kpa(applied);
@@ -199,6 +213,7 @@ v1::GraspResponse Controller::grasp(const v1::GraspRequest& request, const CallC
       return response;
     } catch (const Cancelled&) {
       motion.vent();
+      measurement_.clear();
       if (motion.stopped()) throw Aborted("STOPPED", "the grasp was interrupted by Stop");
       throw;
     } catch (...) {
@@ -207,6 +222,7 @@ v1::GraspResponse Controller::grasp(const v1::GraspRequest& request, const CallC
       } catch (const std::exception& e) {
         spdlog::error("vent after a failed grasp failed: {}", e.what());
       }
+      measurement_.clear();
       throw;
     }
   });

@@ -48,6 +48,20 @@ drivers::SettleRule settle_rule(const v1::SenseStiffnessRequest& request, const 
 
 }  // namespace
 
+void Controller::note_frame(const drivers::SweepFrame& frame, const SpaModel& spa) noexcept {
+  if (!frame.valid) {
+    measurement_.set(kNaN, kNaN, kNaN);
+    return;
+  }
+  const vision::SideDeflection& d = frame.deflection;
+  double force = kNaN;
+  try {
+    if (std::isfinite(d.symmetric_mm)) force = std::max(0.0, spa.force_n(d.symmetric_mm, frame.pressure_kpa));
+  } catch (...) {
+  }
+  measurement_.set(d.left_mm, d.right_mm, force);
+}
+
 StiffnessProfile Controller::run_sensing(const v1::SenseStiffnessRequest& request,
                                          const CallContext& ctx, ActuationOwner::Motion& motion,
                                          const GripperModel& model) {
@@ -71,12 +85,14 @@ StiffnessProfile Controller::run_sensing(const v1::SenseStiffnessRequest& reques
                                [&](const drivers::SweepProgress& p) {
                                  const auto k = static_cast<std::uint32_t>(std::max(0, p.step));
                                  motion.set_progress(k, steps);
+                                 if (p.frame) note_frame(*p.frame, model.left);
                                  if (sink_ && p.phase == "capture")
                                    sink_->operation(OpEvent::kProgress, op_id, "SenseStiffness",
                                                     ctx.peer, k + 1, steps, "");
                                });
   } catch (const Cancelled&) {
     motion.vent();
+    measurement_.clear();
     if (motion.stopped()) throw Aborted("STOPPED", "the sweep was interrupted by Stop");
     throw;
   } catch (...) {
@@ -85,9 +101,11 @@ StiffnessProfile Controller::run_sensing(const v1::SenseStiffnessRequest& reques
     } catch (const std::exception& e) {
       spdlog::error("vent after a failed sweep failed: {}", e.what());
     }
+    measurement_.clear();
     throw;
   }
   motion.vent();
+  measurement_.clear();
   SensingOptions options;
   if (request.deflection_source() == v1::DEFLECTION_SOURCE_PER_SIDE)
     options.source = DeflectionSource::kPerSide;

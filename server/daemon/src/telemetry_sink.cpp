@@ -57,6 +57,12 @@ telemetry::StateSample state_sample(const Controller& controller) noexcept {
     s.operation_id = st.operation_id();
     s.commanded_pressure_kpa = st.commanded_pressure_kpa();
     s.measured_pressure_kpa = st.pressure_kpa();
+    const TipMeasurement m = controller.latest_measurement();
+    s.left_deflection_mm = m.left_deflection_mm;
+    s.left_deflection_valid = m.left_valid;
+    s.right_deflection_mm = m.right_deflection_mm;
+    s.right_deflection_valid = m.right_valid;
+    s.estimated_force_n = m.force_n;
     if (st.kind() == v1::GRIPPER_STATE_KIND_FAULT) {
       s.fault_code = 1;
       s.fault_text = st.last_error();

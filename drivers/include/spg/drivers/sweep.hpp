@@ -50,11 +50,14 @@ struct SweepPlan {
   double object_width_mm = kNaN;
 };
 
+struct SweepFrame;
+
 struct SweepProgress {
   int step = 0;  ///< 0-based; -1 for the rest frame
   int steps = 0;
   double pressure_kpa = 0.0;
-  std::string phase;  ///< "rest", "settle", "capture", "release", "done"
+  std::string phase;  ///< "rest", "settle", "capture", "measured", "release", "done"
+  const SweepFrame* frame = nullptr;  ///< "measured": the step's frame, during the call
 };
 
 /// One step as measured.

@@ -14,6 +14,7 @@
 #include "spg/drivers/sweep.hpp"
 #include "spg/server/actuation.hpp"
 #include "spg/server/config.hpp"
+#include "spg/server/measurement.hpp"
 #include "spg/server/storage.hpp"
 #include "spg/v1/gripper.pb.h"
 #include "spg/vision/pipeline.hpp"
@@ -61,6 +62,8 @@ class Controller {
 
   Storage& storage() noexcept { return storage_; }
   const ActuationOwner& actuation() const noexcept { return owner_; }
+  /// The latest tip deflections and force estimate (cleared by a vent); thread-safe.
+  TipMeasurement latest_measurement() const noexcept { return measurement_.get(); }
   /// Vents (shutdown); never throws.
   void vent_now() noexcept;
 
@@ -71,6 +74,8 @@ class Controller {
 
   StiffnessProfile run_sensing(const v1::SenseStiffnessRequest& request, const CallContext& ctx,
                                ActuationOwner::Motion& motion, const GripperModel& model);
+  /// Records a sweep frame's deflections and the model force in measurement_.
+  void note_frame(const drivers::SweepFrame& frame, const SpaModel& spa) noexcept;
   /// The configured settle rule (sensing.settle_*), used by every motion that waits for pressure.
   drivers::SettleRule configured_settle_rule() const;
   std::vector<CalibrationPoint> rig_points(const v1::RigGrid& grid, const CallContext& ctx,
@@ -85,6 +90,7 @@ class Controller {
   std::chrono::system_clock::time_point start_time_;
   mutable std::mutex error_mutex_;
   std::string last_error_;
+  MeasurementSnapshot measurement_;
 };
 
 /// The built-in compression-test templates (the study's four tubes), embedded at build time from
