@@ -7,7 +7,7 @@ add_library(spg_ddstest_proc STATIC proc.cpp)
 target_link_libraries(spg_ddstest_proc PRIVATE spg_warnings)
 
 add_executable(spg-telemetry-systest systest_main.cpp scenarios_stream.cpp scenarios_late.cpp
-  scenarios_daemon.cpp)
+  scenarios_daemon.cpp scenarios_two_daemons.cpp)
 target_link_libraries(spg-telemetry-systest PRIVATE spg_ddstest_proc spg_warnings)
 
 set(SPG_DDS_LOOPBACK_XML ${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml)
@@ -21,9 +21,9 @@ foreach(scenario fanout late-joiner two-grippers bad-config)
 endforeach()
 
 # With the real daemon, when it is part of the build: its sweep on DDS, and a bad DDS config that
-# leaves the gRPC API up.
+# leaves the gRPC API up, and two daemons told apart by key.
 if(TARGET spgd AND TARGET spgctl)
-  foreach(scenario daemon-sweep daemon-bad-dds)
+  foreach(scenario daemon-sweep daemon-bad-dds daemon-two)
     add_test(NAME dds.telemetry.${scenario}
              COMMAND spg-telemetry-systest ${scenario} $<TARGET_FILE:spg-telemetry-testpub>
                      $<TARGET_FILE:spg-telemetry> ${SPG_DDS_LOOPBACK_XML} ${SPG_DDS_SCRATCH}

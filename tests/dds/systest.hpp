@@ -22,6 +22,7 @@ int two_grippers(const Env& env);    ///< two publishers told apart by key
 int bad_config(const Env& env);      ///< bad configs are reported, never a crash
 int daemon_sweep(const Env& env);    ///< spgd's sweep on DDS (needs spgd, spgctl)
 int daemon_bad_dds(const Env& env);  ///< spgd with a bad DDS config still serves gRPC
+int two_daemons(const Env& env);     ///< two spgd with different ids told apart by key
 
 /// Sample lines of one topic ("state", "event", "profile", "stats") in a subscriber's output.
 std::vector<std::string> lines_of(const std::string& path, const std::string& topic);

@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   if (scenario == "daemon-sweep" && !env.spgd.empty()) {
     return daemon_sweep(env);
   }
+  if (scenario == "daemon-two" && !env.spgd.empty()) {
+    return two_daemons(env);
+  }
   if (scenario == "daemon-bad-dds" && !env.spgd.empty()) {
     return daemon_bad_dds(env);
   }
