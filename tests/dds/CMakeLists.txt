@@ -42,10 +42,15 @@ add_test(NAME dds.telemetry.unit COMMAND spg-telemetry-unit)
 set_tests_properties(dds.telemetry.unit PROPERTIES LABELS unit TIMEOUT 120)
 
 if(SPG_BUILD_BENCHMARKS)
-  add_executable(spg-telemetry-bench bench.cpp)
+  add_executable(spg-telemetry-bench bench.cpp bench_daemon.cpp)
   target_link_libraries(spg-telemetry-bench PRIVATE spg_ddstest_proc spg_warnings)
+  set(spg_bench_spgd "")
+  if(TARGET spgd)
+    set(spg_bench_spgd $<TARGET_FILE:spgd>)  # the daemon's CPU at 1 kHz
+  endif()
   add_test(NAME dds.telemetry.bench
            COMMAND spg-telemetry-bench $<TARGET_FILE:spg-telemetry-testpub>
-                   $<TARGET_FILE:spg-telemetry> ${SPG_DDS_LOOPBACK_XML} ${SPG_DDS_SCRATCH})
+                   $<TARGET_FILE:spg-telemetry> ${SPG_DDS_LOOPBACK_XML} ${SPG_DDS_SCRATCH}
+                   ${spg_bench_spgd})
   set_tests_properties(dds.telemetry.bench PROPERTIES LABELS bench TIMEOUT 300 RUN_SERIAL ON)
 endif()

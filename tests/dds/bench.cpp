@@ -1,9 +1,11 @@
-// spg-telemetry-bench TESTPUB CLIENT LOOPBACK_XML WORK_DIR
+// spg-telemetry-bench TESTPUB CLIENT LOOPBACK_XML WORK_DIR [SPGD]
 // Benchmark (figures, no timed assertion), one invocation, one loopback config (own tag):
 //  1. Cyclone's own ddsperf ping-pong at 1 kHz (ddsperf from PATH), listener and waitset:
 //     round-trip latency.
 //  2. spg state stream at 1 kHz: publish-to-receive latency (one way, sample timestamp to take)
 //     measured by spg-telemetry --stats, and the publisher's CPU use (getrusage).
+//  3. With SPGD: the real daemon at telemetry.state_rate_hz 1000 (idle mock) for 4 s: its CPU
+//     from /proc/<pid>/stat and the rate and latency one subscriber receives.
 // Prints both and their ratio. Fails only if a process fails or no figure could be read.
 #include <algorithm>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_daemon.hpp"
 #include "proc.hpp"
 
 using namespace spg::ddstest;
@@ -63,8 +66,8 @@ double cpu_s(const rusage& ru) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: %s TESTPUB CLIENT LOOPBACK_XML WORK_DIR\n", argv[0]);
+  if (argc != 5 && argc != 6) {
+    std::fprintf(stderr, "usage: %s TESTPUB CLIENT LOOPBACK_XML WORK_DIR [SPGD]\n", argv[0]);
     return 2;
   }
   const std::string testpub = argv[1], client = argv[2];
@@ -125,6 +128,13 @@ int main(int argc, char** argv) {
                mean = json_num(stats, "mean");
   c.check(json_num(stats, "received") > 0 && std::isfinite(p50), "state latency figures read");
   c.check(std::isfinite(json_num(end, "cpu_percent")), "publisher CPU figures read");
+  DaemonFigures d;
+  if (argc == 6) {
+    d = run_daemon_1khz(argv[5], client, cfg, dir, 1.0, 4.0);
+    c.check(d.served, "spgd served (1 kHz state)");
+    c.check(json_num(d.stats, "received") > 0, "spgd's state received");
+    c.check(std::isfinite(d.cpu_percent), "spgd CPU figures read from /proc");
+  }
 
   for (int m = 0; m < 2; ++m) {
     std::printf("\n=== ddsperf ping-pong (Cyclone's own, 1 kHz, %s, %.0f round trips) ===\n",
@@ -143,11 +153,25 @@ int main(int argc, char** argv) {
       "process incl. DDS set-up (wait4): %.3f s\n",
       json_num(end, "cpu_percent"), json_num(end, "cpu_s"), json_num(end, "wall_s"),
       cpu_s(pe.usage));
+  const double dp50 = json_num(d.stats, "p50"), dmean = json_num(d.stats, "mean");
+  if (argc == 6) {
+    std::printf("=== spgd (real daemon, telemetry.state_rate_hz 1000, idle mock) ===\n");
+    std::printf("daemon CPU (/proc utime+stime): %.2f %% of one core (%.3f s in %.3f s); %s\n",
+                d.cpu_percent, d.cpu_s, d.wall_s, describe(d.daemon).c_str());
+    std::printf("received %.0f, %.1f Hz, sequence gaps %.0f; one way us: mean %.1f  p50 %.1f  "
+                "p99 %.1f  max %.1f\n",
+                json_num(d.stats, "received"), json_num(d.stats, "rate_hz"),
+                json_num(d.stats, "sequence_gaps"), dmean, dp50, json_num(d.stats, "p99"),
+                json_num(d.stats, "max"));
+  }
   std::printf("=== ratio (spg one way / ddsperf one way = rtt/2) ===\n");
   for (int m = 0; m < 2; ++m) {
     std::printf(
         "vs ddsperf %-8s  p50 %.2f  mean %.2f   (spg one way p50 / ddsperf rtt p50: %.2f)\n",
         modes[m], p50 / (dp[m].p50_us / 2), mean / (dp[m].mean_us / 2), p50 / dp[m].p50_us);
+    if (argc == 6)
+      std::printf("  spgd vs ddsperf %-8s  p50 %.2f  mean %.2f\n", modes[m],
+                  dp50 / (dp[m].p50_us / 2), dmean / (dp[m].mean_us / 2));
   }
   return c.result();
 }

@@ -1,0 +1,78 @@
+#include "bench_daemon.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+namespace spg::ddstest {
+
+namespace {
+
+const char* kGripper = "spg-bench-daemon";
+
+/// utime + stime of `pid` in clock ticks from /proc/<pid>/stat; -1 if unreadable.
+long long cpu_ticks(pid_t pid) {
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  const size_t close = stat.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return -1;
+  std::istringstream in(stat.substr(close + 1));
+  std::string field;
+  long long utime = -1, stime = -1;
+  for (int i = 3; i <= 15 && in >> field; ++i) {  // field 3 is the state; 14 utime, 15 stime
+    if (i == 14) utime = std::stoll(field);
+    if (i == 15) stime = std::stoll(field);
+  }
+  return utime < 0 || stime < 0 ? -1 : utime + stime;
+}
+
+void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+}  // namespace
+
+DaemonFigures run_daemon_1khz(const std::string& spgd, const std::string& client,
+                              const std::string& cfg, const std::string& dir, double warmup_s,
+                              double window_s) {
+  DaemonFigures f;
+  const std::string base = dir + "/spgd";
+  write_text(base + ".yaml", std::string("listen: 127.0.0.1:0\ngripper_id: ") + kGripper +
+                                 "\nstorage:\n  path: \":memory:\"\n"
+                                 "driver:\n  kind: mock\n  object: medium\n"
+                                 "telemetry:\n  enabled: true\n  domain_id: 0\n  config: " +
+                                 cfg + "\n  state_rate_hz: 1000\n");
+  const std::string sub_out = dir + "/spgd-sub.out";
+  const pid_t sub = spawn({client, "--config", cfg, "--topic", "state", "--gripper-id", kGripper,
+                           "--json", "--stats", "--quiet", "--duration", "60", "--idle-timeout",
+                           "2"},
+                          cfg, sub_out, dir + "/spgd-sub.err");
+  const pid_t pid = spawn({spgd, "--config", base + ".yaml", "--address-file", base + ".address"},
+                          cfg, base + ".out", base + ".err");
+  f.served = pid > 0 && wait_for_text(base + ".address", "\n", pid, 60);
+  if (f.served) {
+    sleep_s(warmup_s);  // discovery and the daemon's start-up out of the window
+    const long long t0 = cpu_ticks(pid);
+    const auto w0 = std::chrono::steady_clock::now();
+    sleep_s(window_s);
+    const long long t1 = cpu_ticks(pid);
+    f.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    if (t0 >= 0 && t1 >= t0) {
+      f.cpu_s = static_cast<double>(t1 - t0) / static_cast<double>(sysconf(_SC_CLK_TCK));
+      f.cpu_percent = 100.0 * f.cpu_s / f.wall_s;
+    }
+  }
+  if (pid > 0) {
+    kill(pid, SIGTERM);  // this pid only; wait_child SIGKILLs it past the bound
+    f.daemon = wait_child(pid, 30);
+  }
+  f.subscriber = wait_child(sub, 30);
+  for (const auto& l : read_lines(sub_out)) {
+    if (json_str(l, "topic") == "stats" && json_str(l, "stream") == "state") f.stats = l;
+  }
+  return f;
+}
+
+}  // namespace spg::ddstest
