@@ -34,7 +34,7 @@ telemetry:
   enabled: true
   domain_id: 0
   config: cyclonedds-loopback.xml
-  state_rate_hz: 10
+  state_rate_hz: 100           # state topic rate (best effort, keep last 1); works at 1000
 
 log:
   level: info

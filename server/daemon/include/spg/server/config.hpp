@@ -37,7 +37,7 @@ struct TelemetryConfig {
   bool enabled = false;
   std::uint32_t domain_id = 0;
   std::string cyclone_config;  ///< path of the Cyclone DDS XML config, resolved
-  double state_rate_hz = 10.0;
+  double state_rate_hz = 100.0;
 };
 
 struct DaemonConfig {
