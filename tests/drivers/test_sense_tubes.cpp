@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <map>
 
 #include "spg/core/sensing.hpp"
 #include "spg/drivers/mock.hpp"
@@ -16,6 +17,23 @@ using namespace spg;
 using namespace spg::drivers;
 
 namespace {
+
+/// A default sweep (0..100 kPa) on an active mock, with the mock's truth at each capture.
+struct TrackedSweep {
+  SweepResult sweep;
+  std::map<double, MockTruth> truth;
+};
+
+TrackedSweep sweep_with_truth(MockDriver& d) {
+  const vision::StereoPipeline pipeline(*d.calibration());
+  TrackedSweep t;
+  t.sweep = run_sweep(
+      d, pipeline, SweepPlan{}, [] { return false; },
+      [&](const SweepProgress& p) {
+        if (p.phase == "capture") t.truth[p.pressure_kpa] = d.truth();
+      });
+  return t;
+}
 
 struct Case {
   std::string name;
@@ -58,13 +76,9 @@ TEST_P(SenseTubes, RecoversTheCompressionCurveAndGap) {
   MockDriver d(c);
   ASSERT_TRUE(d.configure().ok);
   ASSERT_TRUE(d.activate().ok);
-  const vision::StereoPipeline pipeline(*d.calibration());
-  std::map<double, MockTruth> truth;
-  const SweepResult sweep = run_sweep(
-      d, pipeline, SweepPlan{}, [] { return false; },
-      [&](const SweepProgress& p) {
-        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
-      });
+  const TrackedSweep tracked = sweep_with_truth(d);
+  const SweepResult& sweep = tracked.sweep;
+  const std::map<double, MockTruth>& truth = tracked.truth;
   const GripperModel model{default_srt_m3064_model(), default_srt_m3064_model()};
   const StiffnessProfile profile = sense_stiffness(sweep.input, model);
 
@@ -82,7 +96,7 @@ TEST_P(SenseTubes, RecoversTheCompressionCurveAndGap) {
     }
   }
   for (const ProfileStep& s : profile.steps) {
-    const MockTruth& t = truth[s.pressure_kpa];
+    const MockTruth& t = truth.at(s.pressure_kpa);
     const double f_table = test::interpolate(table_d, table_f, s.deformation_mm);
     double rel = std::numeric_limits<double>::quiet_NaN();
     if (s.accepted && s.deformation_mm >= 0.1 && std::isfinite(f_table)) {
@@ -125,13 +139,9 @@ TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
   MockDriver d(c);
   ASSERT_TRUE(d.configure().ok);
   ASSERT_TRUE(d.activate().ok);
-  const vision::StereoPipeline pipeline(*d.calibration());
-  std::map<double, MockTruth> truth;
-  const SweepResult sweep = run_sweep(
-      d, pipeline, SweepPlan{}, [] { return false; },
-      [&](const SweepProgress& p) {
-        if (p.phase == "capture") truth[p.pressure_kpa] = d.truth();
-      });
+  const TrackedSweep tracked = sweep_with_truth(d);
+  const SweepResult& sweep = tracked.sweep;
+  const std::map<double, MockTruth>& truth = tracked.truth;
   std::vector<SpaLine> left_lines = default_srt_m3064_model().lines();
   for (SpaLine& l : left_lines) {
     l.slope_n_per_mm *= 1.15;
@@ -147,7 +157,7 @@ TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
   std::vector<double> errors;
   for (const ProfileStep& s : profile.steps) {
     if (!s.accepted) continue;
-    const MockTruth& t = truth[s.pressure_kpa];
+    const MockTruth& t = truth.at(s.pressure_kpa);
     std::cout << "    " << std::setw(5) << s.pressure_kpa << " | " << t.left.deflection_mm << " "
               << s.left_deflection_mm << " " << t.left.force_n << " " << s.left_force_n << " | "
               << t.right.deflection_mm << " " << s.right_deflection_mm << " " << t.right.force_n
