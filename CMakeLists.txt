@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
@@ -19,6 +20,7 @@ option(SPG_FUZZ "Build the libFuzzer targets (clang) instead of the product" OFF
 
 # Warnings for our own targets only (generated code is compiled without them).
 add_library(spg_warnings INTERFACE)
+add_library(spg::warnings ALIAS spg_warnings)
 target_compile_options(spg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
 if(SPG_WERROR)
@@ -43,7 +45,7 @@ endif()
 # Every dependency comes from Debian 12 packages (deploy/setup.sh).
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco imgcodecs)
 find_package(yaml-cpp REQUIRED)
 if(NOT SPG_FUZZ)
   find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files are incomplete

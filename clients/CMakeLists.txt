@@ -1,6 +1,5 @@
 # clients/: C++ client library, spgctl, the telemetry watcher and the Python example.
-foreach(sub lib spgctl telemetry python)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+add_subdirectory(lib)
+add_subdirectory(spgctl)
+add_subdirectory(telemetry)
+add_subdirectory(python)

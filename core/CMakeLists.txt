@@ -1,24 +1,18 @@
 # spg_core: the science. std, Eigen and OpenCV math only: no I/O, clocks or transport.
-set(SPG_CORE_SOURCES error.cpp spa_model.cpp spa_fit.cpp default_model.cpp sensing.cpp planner.cpp classify.cpp
-    stats.cpp text_util.cpp)
-set(_srcs "")
-foreach(s ${SPG_CORE_SOURCES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${s})
-    list(APPEND _srcs src/${s})
-  endif()
-endforeach()
 # The study's compression table, embedded from its one copy in the repository.
 set(SPG_COMPRESSION_FILE ${PROJECT_SOURCE_DIR}/tests/data/compression_tests.csv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPG_COMPRESSION_FILE})
 file(READ ${SPG_COMPRESSION_FILE} SPG_COMPRESSION_CSV)
 configure_file(src/study_tables.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp @ONLY)
-add_library(spg_core ${_srcs} ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp
-  include/spg/core/error.hpp)
+add_library(spg_core STATIC
+  src/error.cpp src/spa_model.cpp src/spa_fit.cpp src/default_model.cpp src/sensing.cpp
+  src/planner.cpp src/classify.cpp src/stats.cpp src/text_util.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp)
+add_library(spg::core ALIAS spg_core)
 target_include_directories(spg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(spg_core PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE spg_warnings)
+# Eigen is an implementation detail (no public header of spg_core includes it); no OpenCV here.
+target_link_libraries(spg_core PRIVATE Eigen3::Eigen spg_warnings)
 set_target_properties(spg_core PROPERTIES POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE CXX)
 
 # Vision (stereo calibration, detection, triangulation, deflection): library spg_vision.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/vision/CMakeLists.txt)
-  add_subdirectory(src/vision)
-endif()
+add_subdirectory(src/vision)

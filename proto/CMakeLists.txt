@@ -1,7 +1,4 @@
 # proto/: the gRPC API (spg/v1, versioned package whose folder mirrors it) and the DDS IDL with its
 # generated types (dds/; the hand-written DDS runtime is the top-level dds/).
-foreach(sub spg/v1 dds)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+add_subdirectory(spg/v1)
+add_subdirectory(dds)

@@ -5,9 +5,19 @@ set(SPG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # The shared test-support library (tests/support), then one folder per area; each registers its
 # tests with a CTest label (unit, integration, bench).
 add_subdirectory(support)
+# A missing folder is a configure error, never a silently smaller suite.
 foreach(area architecture core vision drivers procedures domain server clients integration dds interop
              load fuzz fuzz_requests)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()
+
+# The installed CMake package: install this build into a scratch prefix, build the consumer project
+# tests/consumer against it with find_package(spg CONFIG) and run it.
+add_test(NAME package.consumer
+         COMMAND ${CMAKE_COMMAND} -DSPG_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DSPG_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DSPG_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DSPG_GENERATOR=${CMAKE_GENERATOR} -DSPG_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DSPG_SANITIZE=${SPG_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_package.cmake)
+set_tests_properties(package.consumer PROPERTIES LABELS integration TIMEOUT 600)

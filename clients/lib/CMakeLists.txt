@@ -1,8 +1,24 @@
 # spg_client: C++ client library of the spg.v1 Gripper service (deadline on every call).
-if(NOT TARGET spg_proto)
-  return()
-endif()
 add_library(spg_client STATIC src/client.cpp src/status_names.cpp)
-target_include_directories(spg_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(spg::client ALIAS spg_client)
+target_include_directories(spg_client PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The messages are part of the interface; the stub and channel are not.
-target_link_libraries(spg_client PUBLIC spg_proto PRIVATE spg_warnings)
+target_link_libraries(spg_client PUBLIC spg::proto PRIVATE $<BUILD_INTERFACE:spg::warnings>)
+set_target_properties(spg_client PROPERTIES EXPORT_NAME client)
+
+# The installed CMake package `spg`: find_package(spg CONFIG) gives spg::client (and spg::proto,
+# the generated spg.v1 code it depends on, installed by proto/spg/v1). Test: package.consumer.
+include(CMakePackageConfigHelpers)
+set(SPG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/spg)
+install(TARGETS spg_client EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT spgTargets NAMESPACE spg:: DESTINATION ${SPG_CMAKE_DIR})
+configure_package_config_file(cmake/spgConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/spgConfig.cmake
+  INSTALL_DESTINATION ${SPG_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/spgConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spgConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/spgConfigVersion.cmake
+        DESTINATION ${SPG_CMAKE_DIR})

@@ -1,7 +1,7 @@
 # Python stubs of spg.v1 for the example, generated at build time into the build tree with Debian's
 # protoc and grpc_python_plugin (python3-grpcio / python3-protobuf run them).
 if(NOT SPG_PROTO_FILES OR NOT SPG_PROTO_ROOT)
-  return()
+  message(FATAL_ERROR "clients/python: proto/spg/v1 must set SPG_PROTO_FILES and SPG_PROTO_ROOT")
 endif()
 find_program(SPG_PROTOC protoc REQUIRED)
 find_program(SPG_GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)

@@ -4,5 +4,7 @@ add_library(spg_sim STATIC src/renderer.cpp src/raster.cpp src/projection.cpp)
 add_library(spg::sim ALIAS spg_sim)
 target_include_directories(spg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(spg_sim PUBLIC spg_vision spg_core ${OpenCV_LIBS} PRIVATE spg_warnings)
+# Renders with OpenCV's imgproc (drawing, blur), calib3d (projection, undistortion) and aruco.
+target_link_libraries(spg_sim PUBLIC spg_vision spg_core
+  PRIVATE opencv_imgproc opencv_calib3d opencv_aruco spg_warnings)
 set_target_properties(spg_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -8,12 +8,7 @@ add_library(spg_drivers STATIC
 add_library(spg::drivers ALIAS spg_drivers)
 target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(spg_drivers PUBLIC spg_core Threads::Threads ${OpenCV_LIBS}
-  PRIVATE spg_warnings spg::sim)
-if(TARGET spg_vision)
-  target_link_libraries(spg_drivers PUBLIC spg_vision)
-endif()
-if(TARGET opencv_imgcodecs)
-  target_link_libraries(spg_drivers PRIVATE opencv_imgcodecs)  # replay of image folders
-endif()
+# Frames carry cv::Mat (spg_vision's types, opencv_core); replay reads image folders (imgcodecs).
+target_link_libraries(spg_drivers PUBLIC spg_core spg_vision Threads::Threads
+  PRIVATE spg_warnings spg::sim opencv_imgcodecs)
 set_target_properties(spg_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,6 +5,7 @@
 idlc_generate(TARGET spg_dds_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/telemetry.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/ros2.idl)
 add_library(spg_dds_types STATIC)
+add_library(spg::dds_types ALIAS spg_dds_types)
 target_link_libraries(spg_dds_types PRIVATE spg_dds_idl PUBLIC CycloneDDS::ddsc)
 target_include_directories(spg_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 set_target_properties(spg_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE C)

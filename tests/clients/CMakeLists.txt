@@ -1,7 +1,4 @@
 # Unit tests of the clients: spgctl's parser and printers in-process, the plot script with gnuplot.
-if(NOT TARGET spgctl_lib)
-  return()
-endif()
 add_executable(spg_clients_unit_tests
   test_spgctl_args.cpp test_spgctl_output.cpp test_plot.cpp)
 target_link_libraries(spg_clients_unit_tests PRIVATE spgctl_lib spg::test_support GTest::gtest_main

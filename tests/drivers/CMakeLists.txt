@@ -12,6 +12,4 @@ spg_driver_test(spg_drivers_unit unit
 spg_driver_test(spg_drivers_faults unit test_faults.cpp)
 spg_driver_test(spg_drivers_integration integration
   test_sense_tubes.cpp test_rig_fit.cpp test_replay_vs_live.cpp test_rendered.cpp)
-if(TARGET opencv_imgcodecs)
-  target_link_libraries(spg_drivers_integration PRIVATE opencv_imgcodecs)  # writes PNG recordings
-endif()
+target_link_libraries(spg_drivers_integration PRIVATE opencv_imgcodecs)  # writes PNG recordings

@@ -1,10 +1,5 @@
 # Integration tests: the real spgd binary as its own process on a free loopback port, the mock
 # driver, per-test storage and config; driven through spgctl, the C++ client and the Python example.
-if(NOT TARGET spgd OR NOT TARGET spgctl OR NOT TARGET spg_client)
-  message(STATUS "tests/integration: spgd, spgctl or spg_client missing; integration tests skipped")
-  return()
-endif()
-
 # The suite's own part (spgd as a process, the mock's truth, the shared checks, a read-only look
 # at the SQLite file) on top of spg::test_support (processes, temp dirs, files, the study's tables).
 add_library(spg_integration_harness STATIC daemon.cpp truth.cpp checks.cpp db_probe.cpp)
@@ -20,9 +15,6 @@ target_link_libraries(spg_integration_harness PUBLIC spg::test_support spg_clien
 
 set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example kill9)
 foreach(name ${SPG_INTEGRATION_TESTS})
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp)
-    continue()
-  endif()
   add_executable(spg_it_${name} test_${name}.cpp)
   target_link_libraries(spg_it_${name} PRIVATE spg_integration_harness GTest::gtest_main
     spg_warnings)
@@ -31,6 +23,4 @@ foreach(name ${SPG_INTEGRATION_TESTS})
   gtest_discover_tests(spg_it_${name} PROPERTIES LABELS integration TIMEOUT 300
     DISCOVERY_TIMEOUT 30)
 endforeach()
-if(TARGET spg_python_stubs AND TARGET spg_it_python_example)
-  add_dependencies(spg_it_python_example spg_python_stubs)
-endif()
+add_dependencies(spg_it_python_example spg_python_stubs)

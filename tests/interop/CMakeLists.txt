@@ -33,18 +33,16 @@ target_link_libraries(spg_interop_fastdds_types PUBLIC fastrtps fastcdr)
 add_executable(spg-fastdds-sub fastdds_sub.cpp fastdds_json.cpp)
 target_link_libraries(spg-fastdds-sub PRIVATE spg_interop_fastdds_types spg_warnings)
 
-if(TARGET spgd AND TARGET spgctl AND TARGET spg-telemetry)
-  set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
-  file(MAKE_DIRECTORY ${scratch})
-  add_executable(spg-interop-test test_fastdds.cpp process.cpp)
-  target_link_libraries(spg-interop-test PRIVATE GTest::gtest_main spg_warnings)
-  target_compile_definitions(spg-interop-test PRIVATE
-    SPG_INTEROP_SPGD="$<TARGET_FILE:spgd>" SPG_INTEROP_SPGCTL="$<TARGET_FILE:spgctl>"
-    SPG_INTEROP_TELEMETRY="$<TARGET_FILE:spg-telemetry>"
-    SPG_INTEROP_FASTDDS_SUB="$<TARGET_FILE:spg-fastdds-sub>"
-    SPG_INTEROP_DDS_XML="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
-    SPG_INTEROP_SCRATCH="${scratch}")
-  add_dependencies(spg-interop-test spgd spgctl spg-telemetry spg-fastdds-sub)
-  gtest_discover_tests(spg-interop-test TEST_PREFIX interop. PROPERTIES LABELS integration
-    TIMEOUT 400 DISCOVERY_TIMEOUT 30)
-endif()
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${scratch})
+add_executable(spg-interop-test test_fastdds.cpp process.cpp)
+target_link_libraries(spg-interop-test PRIVATE GTest::gtest_main spg_warnings)
+target_compile_definitions(spg-interop-test PRIVATE
+  SPG_INTEROP_SPGD="$<TARGET_FILE:spgd>" SPG_INTEROP_SPGCTL="$<TARGET_FILE:spgctl>"
+  SPG_INTEROP_TELEMETRY="$<TARGET_FILE:spg-telemetry>"
+  SPG_INTEROP_FASTDDS_SUB="$<TARGET_FILE:spg-fastdds-sub>"
+  SPG_INTEROP_DDS_XML="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+  SPG_INTEROP_SCRATCH="${scratch}")
+add_dependencies(spg-interop-test spgd spgctl spg-telemetry spg-fastdds-sub)
+gtest_discover_tests(spg-interop-test TEST_PREFIX interop. PROPERTIES LABELS integration
+  TIMEOUT 400 DISCOVERY_TIMEOUT 30)

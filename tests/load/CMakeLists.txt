@@ -1,8 +1,5 @@
 # Load on a real spgd: GetState from many client threads while sweeps run (load_getstate.cpp).
 # The suite runs it briefly (16 threads, 3 s); the full run is documented in docs/daemon.md.
-if(NOT TARGET spg_integration_harness)
-  return()
-endif()
 add_executable(spg-load-getstate load_getstate.cpp)
 target_link_libraries(spg-load-getstate PRIVATE spg_integration_harness spg_warnings)
 add_dependencies(spg-load-getstate spgd)

@@ -8,6 +8,9 @@ add_library(spg_vision STATIC
   detection.cpp
   pipeline.cpp
   deflection.cpp)
-target_link_libraries(spg_vision PUBLIC spg_core ${OpenCV_LIBS} PRIVATE spg_warnings)
+add_library(spg::vision ALIAS spg_vision)
+# Its headers use cv::Mat and cv::Matx (opencv_core); the algorithms' modules are private.
+target_link_libraries(spg_vision PUBLIC spg_core opencv_core
+  PRIVATE opencv_imgproc opencv_calib3d opencv_aruco spg_warnings)
 target_include_directories(spg_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(spg_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -7,6 +7,7 @@ set(SPG_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto)
 
 add_library(spg_proto STATIC ${SPG_PROTO_FILES})
+add_library(spg::proto ALIAS spg_proto)
 set(SPG_PROTO_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${SPG_PROTO_GEN_DIR})
 # CMake 3.25's protobuf_generate puts -I ${CMAKE_CURRENT_SOURCE_DIR} first and derives the output
@@ -25,9 +26,24 @@ function(spg_proto_generate)
     PROTOC_OUT_DIR ${SPG_PROTO_GEN_DIR})
 endfunction()
 spg_proto_generate()
-target_include_directories(spg_proto PUBLIC ${SPG_PROTO_GEN_DIR} ${SPG_PROTO_IMPORT_ROOT})
+target_include_directories(spg_proto PUBLIC
+  $<BUILD_INTERFACE:${SPG_PROTO_GEN_DIR}> $<BUILD_INTERFACE:${SPG_PROTO_IMPORT_ROOT}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The generated headers include protobuf's and gRPC's (the stubs), so both are public.
 target_link_libraries(spg_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
-set_target_properties(spg_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(spg_proto PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME proto)
+
+# Installed with the client library's package (clients/lib exports it as spg::proto): the library,
+# the generated headers under include/spg/v1, the .proto files under share/spg/proto.
+set(spg_proto_headers "")
+foreach(proto ${SPG_PROTO_FILES})
+  get_filename_component(stem ${proto} NAME_WE)
+  list(APPEND spg_proto_headers ${SPG_PROTO_GEN_DIR}/spg/v1/${stem}.pb.h
+                                ${SPG_PROTO_GEN_DIR}/spg/v1/${stem}.grpc.pb.h)
+endforeach()
+install(TARGETS spg_proto EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${spg_proto_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spg/v1)
+install(FILES ${SPG_PROTO_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/spg/proto/spg/v1)
 
 # For clients that generate their own stubs (e.g. Python): where the .proto files live.
 set(SPG_PROTO_ROOT ${SPG_PROTO_IMPORT_ROOT} CACHE INTERNAL "Import root of the spg .proto files")
