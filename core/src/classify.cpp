@@ -15,7 +15,6 @@ namespace {
 constexpr int kGridPoints = 101;                 // samples of the common range
 constexpr double kMinOverlapMm = 0.2;            // less common range than this: no comparison
 constexpr std::size_t kMaxTemplateRows = 10000;  // limits of the table (docs/classification.md)
-constexpr std::size_t kMaxTemplates = 64;
 
 struct Curve {
   std::vector<double> x, y;
@@ -136,9 +135,10 @@ std::vector<StiffnessTemplate> parse_compression_csv(const std::string& text) {
   if (header.size() < 2 || header[0] != "delta_o_mm") {
     throw InvalidArgument("BAD_HEADER", where + "header must be delta_o_mm,<label>_n,...");
   }
-  if (header.size() - 1 > kMaxTemplates) {
-    throw InvalidArgument("TOO_LARGE",
-                          where + "more than " + std::to_string(kMaxTemplates) + " templates");
+  if (header.size() - 1 > kMaxTemplatesPerTable) {
+    throw InvalidArgument("TOO_MANY_TEMPLATES", where + "more than " +
+                                                    std::to_string(kMaxTemplatesPerTable) +
+                                                    " templates");
   }
   std::vector<StiffnessTemplate> out;
   for (std::size_t c = 1; c < header.size(); ++c) {

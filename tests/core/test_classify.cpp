@@ -145,12 +145,12 @@ TEST(Classify, CompressionTableOverItsLimitsIsRefused) {
             std::string::npos);
   std::string header = "delta_o_mm";
   std::string row = "1";
-  for (int c = 0; c < 65; ++c) {
+  for (std::size_t c = 0; c <= kMaxTemplatesPerTable; ++c) {
     header += ",t" + std::to_string(c) + "_n";
     row += ",1";
   }
   EXPECT_NE(what(header + "\n" + row + "\n2" + row.substr(1) + "\n")
-                .find("TOO_LARGE: line 1: more than 64 templates"),
+                .find("TOO_MANY_TEMPLATES: line 1: more than 100 templates"),
             std::string::npos);
   EXPECT_NE(what("delta_o_mm,a_n\n1," + std::string(5000, '1') + "\n")
                 .find("TOO_LARGE: line 2: longer than 4096 characters"),

@@ -149,9 +149,6 @@ std::vector<StiffnessTemplate> templates_of(const v1::ImportTemplateRequest& r) 
   check_table_text("table_csv", r.table_csv());
   auto templates =
       domain::with_field("table_csv", [&] { return parse_compression_csv(r.table_csv()); });
-  if (templates.size() > kMaxTemplates)
-    throw InvalidField("table_csv", "TOO_MANY_TEMPLATES",
-                       "at most " + std::to_string(kMaxTemplates) + " templates per import");
   for (const auto& t : templates) bounded("table_csv", t.label);
   return templates;
 }

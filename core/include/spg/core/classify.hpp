@@ -1,5 +1,6 @@
 #pragma once
 // Classification of a sensed profile against force-deformation templates (compression tests).
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct Classification {
 
 Classification classify(const StiffnessProfile& profile,
                         const std::vector<StiffnessTemplate>& templates);
+
+/// Most templates (columns) one compression table may carry ("TOO_MANY_TEMPLATES" beyond).
+inline constexpr std::size_t kMaxTemplatesPerTable = 100;
 
 /// Parses `delta_o_mm,<label>_n,...` ('#' comments). Throws InvalidArgument.
 std::vector<StiffnessTemplate> parse_compression_csv(const std::string& text);

@@ -15,7 +15,6 @@ namespace spg::api {
 /// Bounds of request fields (docs/api.md, "Limits").
 inline constexpr std::size_t kMaxNameBytes = 256;  ///< names, labels, ids
 inline constexpr std::size_t kMaxTableBytes = 4 * 1024 * 1024;
-inline constexpr std::size_t kMaxTemplates = 100;
 inline constexpr std::size_t kMaxGridValues = 1000;
 
 domain::FitCommand to_command(const v1::FitSPAModelRequest& request);
