@@ -14,8 +14,8 @@ option(SPG_WERROR "Treat compiler warnings as errors" OFF)
 option(SPG_BUILD_TESTS "Build the test suite" ON)
 option(SPG_BUILD_BENCHMARKS "Build the benchmarks" ON)
 set(SPG_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
-# Fuzz build (preset `fuzz`, clang): only the parser libraries and the libFuzzer targets in
-# tests/fuzz; no gRPC, DDS, SQLite or clients. docs/fuzzing.md.
+# Fuzz build (preset `fuzz`, clang): the libraries below the daemon and the libFuzzer targets in
+# tests/fuzz and tests/fuzz_requests; no DDS, daemon or clients. docs/fuzzing.md.
 option(SPG_FUZZ "Build the libFuzzer targets (clang) instead of the product" OFF)
 
 # Warnings for our own targets only (generated code is compiled without them).
@@ -47,13 +47,13 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files are incomplete
+find_package(gRPC CONFIG REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(SQLite3 REQUIRED)
 if(NOT SPG_FUZZ)
-  find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files are incomplete
-  find_package(gRPC CONFIG REQUIRED)
   find_package(CycloneDDS REQUIRED)
   find_package(CLI11 REQUIRED)
-  find_package(spdlog REQUIRED)
-  find_package(SQLite3 REQUIRED)
   # Debian's interpreter: python3-grpcio and python3-protobuf are installed for it.
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with Debian's grpcio")
   find_package(Python3 COMPONENTS Interpreter)
@@ -61,15 +61,27 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(drivers)
+add_subdirectory(procedures)
 if(SPG_FUZZ)
+  # The parsers (tests/fuzz) and one gRPC request into the service's handlers (tests/fuzz_requests,
+  # on the libraries below the daemon: no DDS, daemon or clients). fuzz_requests first: tests/fuzz
+  # collects every target into `spg_fuzz`.
+  add_subdirectory(proto/spg/v1)
+  foreach(part domain wire storage api)
+    add_subdirectory(server/${part})
+  endforeach()
+  add_subdirectory(tests/fuzz_requests)
   add_subdirectory(tests/fuzz)
   return()
 endif()
-add_subdirectory(procedures)
 add_subdirectory(proto)
 add_subdirectory(dds)
 add_subdirectory(server)
 add_subdirectory(clients)
+# Installed beside the binaries: systemd unit, configuration, docs; then the .deb packages.
+set(SPG_SYSTEMD_UNIT_DIR lib/systemd/system CACHE PATH "systemd unit folder, under the prefix")
+add_subdirectory(deploy)
+include(cmake/packaging.cmake)
 
 if(SPG_BUILD_TESTS)
   enable_testing()

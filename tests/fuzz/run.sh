@@ -14,7 +14,7 @@ build="$1"
 seconds="$2"
 shift 2
 all=(calibration_csv spa_model compression_csv stereo_calibration replay_csv daemon_config
-     driver_params)
+     driver_params requests)
 targets=("$@")
 [[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "seconds must be >= 1" >&2; exit 2; }
@@ -39,15 +39,26 @@ fail() {  # target, log, artifact dir
   failed+=("$1")
 }
 
+# Where a target's binary, seed corpus and kept regressions live: tests/fuzz/{corpus,regressions}/<t>
+# for the parsers; its own folder tests/fuzz_<t>/ for the gRPC requests.
+locate() {
+  if [[ -d "$here/../fuzz_$1" ]]; then
+    bin="$build/tests/fuzz_$1/fuzz_$1" corpus="$here/../fuzz_$1/corpus"
+    regression_dir="$here/../fuzz_$1/regressions"
+  else
+    bin="$build/tests/fuzz/fuzz_$1" corpus="$here/corpus/$1" regression_dir="$here/regressions/$1"
+  fi
+}
+
 for t in "${targets[@]}"; do
-  bin="$build/tests/fuzz/fuzz_$t"
+  locate "$t"
   [[ -x "$bin" ]] || { echo "missing fuzz target $bin (build the 'fuzz' preset)" >&2; exit 2; }
   art="$work/artifacts/$t"
   mkdir -p "$art" "$work/corpus/$t"
   dict=()
   [[ -f "$here/dict/$t.dict" ]] && dict=(-dict="$here/dict/$t.dict")
 
-  regressions=("$here/regressions/$t"/*)
+  regressions=("$regression_dir"/*)
   if [[ -e "${regressions[0]}" ]]; then
     log="$work/$t.regressions.log"
     echo "== $t: ${#regressions[@]} regression input(s)"
@@ -57,7 +68,7 @@ for t in "${targets[@]}"; do
     fi
   fi
 
-  cp "$here/corpus/$t"/* "$work/corpus/$t/"
+  cp "$corpus"/* "$work/corpus/$t/"
   log="$work/$t.log"
   echo "== $t: fuzzing ${seconds} s"
   # shellcheck disable=SC2086
