@@ -21,3 +21,9 @@ add_test(NAME package.consumer
                  -DSPG_SANITIZE=${SPG_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_package.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS integration TIMEOUT 600)
+
+# The Debian packages (cmake/packaging.cmake): built by CPack, inspected, unpacked and run.
+add_test(NAME package.deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/package_deb)
+set_tests_properties(package.deb PROPERTIES LABELS integration TIMEOUT 600)

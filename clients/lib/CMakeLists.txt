@@ -12,13 +12,14 @@ set_target_properties(spg_client PROPERTIES EXPORT_NAME client)
 # the generated spg.v1 code it depends on, installed by proto/spg/v1). Test: package.consumer.
 include(CMakePackageConfigHelpers)
 set(SPG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/spg)
-install(TARGETS spg_client EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT spgTargets NAMESPACE spg:: DESTINATION ${SPG_CMAKE_DIR})
+install(TARGETS spg_client EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  COMPONENT dev)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+install(EXPORT spgTargets NAMESPACE spg:: DESTINATION ${SPG_CMAKE_DIR} COMPONENT dev)
 configure_package_config_file(cmake/spgConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/spgConfig.cmake
   INSTALL_DESTINATION ${SPG_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/spgConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spgConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/spgConfigVersion.cmake
-        DESTINATION ${SPG_CMAKE_DIR})
+        DESTINATION ${SPG_CMAKE_DIR} COMPONENT dev)

@@ -9,4 +9,4 @@ target_link_libraries(spgctl_lib PUBLIC spg_client CLI11::CLI11 PRIVATE spg_warn
 
 add_executable(spgctl main.cpp)
 target_link_libraries(spgctl PRIVATE spgctl_lib spg_warnings)
-install(TARGETS spgctl RUNTIME DESTINATION bin)
+install(TARGETS spgctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -5,4 +5,4 @@ target_link_libraries(spg-telemetry PRIVATE spg::dds_runtime CLI11::CLI11 Thread
   spg_warnings)
 target_compile_definitions(spg-telemetry PRIVATE
   SPG_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml")
-install(TARGETS spg-telemetry RUNTIME DESTINATION bin)
+install(TARGETS spg-telemetry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -14,4 +14,4 @@ target_link_libraries(spg_server
 
 add_executable(spgd src/main.cpp)
 target_link_libraries(spgd PRIVATE spg_server spg_warnings CLI11::CLI11 spdlog::spdlog)
-install(TARGETS spgd RUNTIME DESTINATION bin)
+install(TARGETS spgd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -18,7 +18,9 @@ set(prefix ${SPG_SCRATCH}/prefix)
 set(build ${SPG_SCRATCH}/build)
 file(REMOVE_RECURSE ${SPG_SCRATCH})
 
-run("cmake --install" ${CMAKE_COMMAND} --install ${SPG_BUILD_DIR} --prefix ${prefix})
+# The dev component only: the runtime one installs /etc/spgd (absolute for a /usr prefix).
+run("cmake --install" ${CMAKE_COMMAND} --install ${SPG_BUILD_DIR} --prefix ${prefix}
+    --component dev)
 # The same build type and sanitizers as the installed library (a sanitized archive needs its
 # runtime at link time). No package registry: the prefix is the only place spg can come from.
 set(flags "")

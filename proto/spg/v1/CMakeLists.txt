@@ -41,9 +41,10 @@ foreach(proto ${SPG_PROTO_FILES})
   list(APPEND spg_proto_headers ${SPG_PROTO_GEN_DIR}/spg/v1/${stem}.pb.h
                                 ${SPG_PROTO_GEN_DIR}/spg/v1/${stem}.grpc.pb.h)
 endforeach()
-install(TARGETS spg_proto EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${spg_proto_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spg/v1)
-install(FILES ${SPG_PROTO_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/spg/proto/spg/v1)
+install(TARGETS spg_proto EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(FILES ${spg_proto_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spg/v1 COMPONENT dev)
+install(FILES ${SPG_PROTO_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/spg/proto/spg/v1
+  COMPONENT dev)
 
 # For clients that generate their own stubs (e.g. Python): where the .proto files live.
 set(SPG_PROTO_ROOT ${SPG_PROTO_IMPORT_ROOT} CACHE INTERNAL "Import root of the spg .proto files")

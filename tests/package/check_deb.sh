@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# package.deb: builds the Debian packages of this build with CPack (cmake/packaging.cmake), checks
+# their metadata and contents with dpkg-deb, unpacks them into a scratch root (dpkg -x; nothing is
+# installed on this machine) and runs the packaged spgd with the packaged configuration (only its
+# listen address and storage path changed) and the packaged spgctl against it.
+# Usage: check_deb.sh BUILD_DIR SCRATCH_DIR
+set -euo pipefail
+build=$1
+scratch=$2
+rm -rf "$scratch"
+mkdir -p "$scratch"
+fail() { echo "package.deb: FAIL: $*" >&2; exit 1; }
+
+(cd "$scratch" && cpack --config "$build/CPackConfig.cmake" -B "$scratch/out" >cpack.log 2>&1) ||
+  { tail -n 40 "$scratch/cpack.log"; fail "cpack"; }
+runtime=$(ls "$scratch"/out/spg_*.deb)
+dev=$(ls "$scratch"/out/spg-dev_*.deb)
+echo "packages: $(basename "$runtime") $(basename "$dev")"
+
+# Metadata: the name, and dependencies from dpkg-shlibdeps on the libraries spgd links.
+[[ $(dpkg-deb -f "$runtime" Package) == spg ]] || fail "Package is not spg"
+depends=$(dpkg-deb -f "$runtime" Depends)
+echo "Depends: $depends"
+for lib in 'libgrpc\+\+1' 'libprotobuf[0-9]' 'libddsc0' 'libsqlite3-0' 'libyaml-cpp0'; do
+  grep -Eq "(^|, )$lib" <<<"$depends" || fail "Depends lacks $lib"
+done
+dpkg-deb -e "$runtime" "$scratch/control"
+grep -qx /etc/spgd/spgd.yaml "$scratch/control/conffiles" || fail "spgd.yaml is not a conffile"
+
+# Contents.
+contents=$(dpkg-deb -c "$runtime" | awk '{print $6}')
+for f in ./usr/bin/spgd ./usr/bin/spgctl ./usr/bin/spg-telemetry \
+         ./usr/lib/systemd/system/spgd.service ./etc/spgd/spgd.yaml \
+         ./etc/spgd/cyclonedds-loopback.xml ./usr/share/doc/spg/README.md \
+         ./usr/share/doc/spg/method.md; do
+  grep -qx -- "$f" <<<"$contents" || fail "$f missing from $(basename "$runtime")"
+done
+dev_contents=$(dpkg-deb -c "$dev" | awk '{print $6}')
+for pattern in '/cmake/spg/spgConfig\.cmake$' '/include/spg/client/client\.hpp$' \
+               '/include/spg/v1/gripper\.grpc\.pb\.h$' '/spg/proto/spg/v1/gripper\.proto$' \
+               '/libspg_client\.a$'; do
+  grep -Eq -- "$pattern" <<<"$dev_contents" || fail "nothing matching $pattern in spg-dev"
+done
+
+# The packaged binaries and configuration, unpacked.
+root=$scratch/root
+dpkg -x "$runtime" "$root"
+grep -q "^ExecStart=/usr/bin/spgd --config /etc/spgd/spgd.yaml" \
+  "$root/usr/lib/systemd/system/spgd.service" || fail "the unit does not start /usr/bin/spgd"
+config=$root/etc/spgd/test.yaml   # beside the shipped one: its relative DDS config resolves there
+sed -e 's|^listen: .*|listen: 127.0.0.1:0|' -e "s|^  path: .*|  path: $scratch/spgd.db|" \
+  "$root/etc/spgd/spgd.yaml" >"$config"
+"$root/usr/bin/spgd" --config "$config" --address-file "$scratch/address" >"$scratch/spgd.log" 2>&1 &
+pid=$!
+trap 'kill "$pid" 2>/dev/null || true' EXIT
+for _ in $(seq 1 100); do
+  [[ -s "$scratch/address" ]] && break
+  kill -0 "$pid" 2>/dev/null || { cat "$scratch/spgd.log"; fail "packaged spgd exited"; }
+  sleep 0.1
+done
+[[ -s "$scratch/address" ]] || fail "packaged spgd wrote no address in 10 s"
+info=$("$root/usr/bin/spgctl" --address "$(cat "$scratch/address")" --timeout 10 info)
+echo "$info" | head -n 5
+grep -q "mock" <<<"$info" || fail "spgctl info does not name the mock driver"
+kill -TERM "$pid"
+wait "$pid" || fail "packaged spgd exited with status $? on SIGTERM"
+trap - EXIT
+echo "package.deb: passed"
