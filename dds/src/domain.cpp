@@ -45,7 +45,21 @@ bool read_file(const std::string& path, std::string* text, std::string* error) {
 
 bool open_participant(uint32_t domain_id, const std::string& config_path, DdsParticipant* out,
                       std::string* error) noexcept {
+  return open_participant(domain_id, config_path, SecurityFiles{}, out, error);
+}
+
+bool open_participant(uint32_t domain_id, const std::string& config_path,
+                      const SecurityFiles& security, DdsParticipant* out,
+                      std::string* error) noexcept {
   try {
+    DdsQos qos;
+    if (security.any()) {
+      *error = check_security(security);
+      if (!error->empty()) {
+        return false;
+      }
+      set_security_qos(security, qos.get());
+    }
     if (domain_id > kMaxDomainId) {
       *error = "DDS domain id " + std::to_string(domain_id) + " out of range 0.." +
                std::to_string(kMaxDomainId);
@@ -67,9 +81,13 @@ bool open_participant(uint32_t domain_id, const std::string& config_path, DdsPar
         return false;
       }
     }
-    const dds_entity_t pp = dds_create_participant(domain_id, nullptr, nullptr);
+    const dds_entity_t pp = dds_create_participant(domain_id, qos.get(), nullptr);
     if (pp < 0) {
-      *error = dds_error(("DDS participant on domain " + std::to_string(domain_id)).c_str(), pp);
+      *error = dds_error(
+          ((security.any() ? "secure DDS participant on domain " : "DDS participant on domain ") +
+           std::to_string(domain_id))
+              .c_str(),
+          pp);
       return false;
     }
     out->participant = DdsEntity(pp);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "spg/dds/entity.hpp"
+#include "spg/dds/security.hpp"
 
 namespace spg::dds {
 
@@ -28,6 +29,11 @@ struct DdsParticipant {
 /// Reads `config_path` (empty: Cyclone's default, CYCLONEDDS_URI if set), creates the domain
 /// and a participant. False with *error set on any failure; never throws.
 bool open_participant(uint32_t domain_id, const std::string& config_path, DdsParticipant* out,
+                      std::string* error) noexcept;
+/// The same with DDS Security when security.any(): the participant authenticates with the
+/// keystore and is refused (false, *error) if a file is missing or the plugins reject it.
+bool open_participant(uint32_t domain_id, const std::string& config_path,
+                      const SecurityFiles& security, DdsParticipant* out,
                       std::string* error) noexcept;
 
 /// QoS of the state topic: best effort, volatile, keep last `depth` (1 for the writer), XCDR1.
