@@ -31,6 +31,14 @@ int run(int argc, char** argv) {
                  "Cyclone DDS XML config file (default: CYCLONEDDS_URI if set, else the shipped "
                  "loopback-only " SPG_DEFAULT_DDS_CONFIG ")");
   app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  // DDS Security (docs/security-dds.md): all six or none; deploy/make-dds-security.sh makes a set.
+  auto& sec = o.security;
+  app.add_option("--identity-ca", sec.identity_ca, "DDS Security: identity CA certificate (PEM)");
+  app.add_option("--cert", sec.identity_certificate, "DDS Security: this identity's certificate");
+  app.add_option("--key", sec.private_key, "DDS Security: this identity's private key (PEM)");
+  app.add_option("--permissions-ca", sec.permissions_ca, "DDS Security: permissions CA (PEM)");
+  app.add_option("--governance", sec.governance, "DDS Security: signed governance (.p7s)");
+  app.add_option("--permissions", sec.permissions, "DDS Security: signed permissions (.p7s)");
   CLI11_PARSE(app, argc, argv);
   // Never fall back to Cyclone's own default (every interface, multicast).
   if (o.config_path.empty() && std::getenv("CYCLONEDDS_URI") == nullptr)

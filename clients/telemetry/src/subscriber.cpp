@@ -163,7 +163,7 @@ int run_subscriber(const Options& o) {
   SignalTrigger::block_signals();  // before DDS starts its threads, so they inherit the mask
   std::string error;
   spg::dds::DdsParticipant dds;
-  if (!spg::dds::open_participant(o.domain_id, o.config_path, &dds, &error)) {
+  if (!spg::dds::open_participant(o.domain_id, o.config_path, o.security, &dds, &error)) {
     std::fprintf(stderr, "spg-telemetry: %s\n", error.c_str());
     return 2;
   }

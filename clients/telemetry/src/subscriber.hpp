@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "spg/dds/security.hpp"
+
 namespace spg::telemetry_cli {
 
 struct Options {
@@ -17,6 +19,7 @@ struct Options {
   double idle_s = 0.0;      ///< stop after this long without a sample (once one came); 0: never
   std::string config_path;  ///< Cyclone DDS XML; empty: Cyclone's default (CYCLONEDDS_URI)
   uint32_t domain_id = 0;
+  spg::dds::SecurityFiles security;  ///< DDS Security keystore; all empty: an unsecured participant
 };
 
 /// Runs until a stop condition; returns the exit code: 0 done, 1 fewer than --count samples,
