@@ -259,6 +259,7 @@ v1::GripperState to_proto(const domain::GripperStatus& st) {
   s.set_latest_profile_id(st.latest_profile_id);
   s.set_driver_state(st.driver_state);
   s.set_last_error(st.last_error);
+  s.set_telemetry_conflict(st.telemetry_conflict);
   s.set_step_index(st.step_index);
   s.set_step_count(st.step_count);
   wire::set_time(s.mutable_time(), st.time_unix_ms);

@@ -119,6 +119,29 @@ void parse_driver(const YAML::Node& root, const std::string& base_dir, DaemonCon
   }
 }
 
+/// telemetry.security: all six files or no section; each file must be readable at start-up.
+void parse_dds_security(const YAML::Node& tel, const std::string& base_dir, TelemetryConfig& t) {
+  const YAML::Node sec = tel ? tel["security"] : YAML::Node();
+  if (!sec || sec.IsNull()) return;
+  const std::string prefix = "telemetry.security";
+  if (!sec.IsMap()) throw ConfigError(prefix, "must be a mapping");
+  auto& c = t.security;
+  const std::pair<const char*, std::string*> files[] = {
+      {"identity_ca", &c.identity_ca}, {"identity_certificate", &c.identity_certificate},
+      {"private_key", &c.private_key}, {"permissions_ca", &c.permissions_ca},
+      {"governance", &c.governance},   {"permissions", &c.permissions}};
+  std::set<std::string> known;
+  for (const auto& f : files) known.insert(f.first);
+  reject_unknown(sec, prefix, known);
+  for (const auto& [key, value] : files) {
+    *value = resolve(scalar<std::string>(sec, prefix, key, ""), base_dir);
+    if (value->empty())
+      throw ConfigError(join(prefix, key), "required in secure mode (all six files)");
+    if (!std::ifstream(*value))
+      throw ConfigError(join(prefix, key), "cannot read '" + *value + "'");
+  }
+}
+
 }  // namespace
 
 DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_dir) {
@@ -180,13 +203,15 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
 
   const YAML::Node tel = section(root, "telemetry");
   if (tel)
-    reject_unknown(tel, "telemetry", {"enabled", "domain_id", "config", "state_rate_hz", "ros2"});
+    reject_unknown(tel, "telemetry",
+                   {"enabled", "domain_id", "config", "state_rate_hz", "ros2", "security"});
   auto& t = cfg.telemetry;
   t.enabled = scalar<bool>(tel, "telemetry", "enabled", t.enabled);
   t.domain_id = count(tel, "telemetry", "domain_id", t.domain_id, 0, 232);
   t.cyclone_config = resolve(scalar<std::string>(tel, "telemetry", "config", ""), base_dir);
   t.state_rate_hz = number(tel, "telemetry", "state_rate_hz", t.state_rate_hz, 0.1, 1000);
   t.ros2 = scalar<bool>(tel, "telemetry", "ros2", t.ros2);
+  parse_dds_security(tel, base_dir, t);
   // Without a config file Cyclone DDS would pick any interface and multicast: never by default.
   if (t.enabled && t.cyclone_config.empty())
     throw ConfigError("telemetry.config",

@@ -82,6 +82,31 @@ struct Daemon::Impl {
   }
 };
 
+namespace {
+
+/// A duplicate gripper_id on DDS: log, GetState, and (if we keep publishing) an event.
+void report_duplicate(Daemon::Impl& d, const telemetry::DuplicateReport& r) {
+  const std::string who = "another DDS writer (GUID " + (r.writer.empty() ? "?" : r.writer) +
+                          ", sequence " + std::to_string(r.foreign_sequence) +
+                          ") publishes state as gripper '" + d.config.gripper_id +
+                          "' (ours: " + std::to_string(r.own_sequence) + ")";
+  const std::string text =
+      "DUPLICATE_GRIPPER_ID: " + who +
+      (r.yielded ? "; this daemon is the newer one and stopped publishing telemetry (gRPC serves)"
+                 : "; this daemon keeps publishing: the newer one must stop");
+  spdlog::error("telemetry: {}", text);
+  if (d.controller) d.controller->set_telemetry_conflict(text);
+  if (!r.yielded && d.publisher) {
+    telemetry::OperationEvent e;
+    e.kind = telemetry::EventKind::kFailed;
+    e.operation_kind = "TelemetryConflict";
+    e.reason = text;
+    (void)d.publisher->publish_event(e);
+  }
+}
+
+}  // namespace
+
 Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.config = std::move(config);
@@ -112,14 +137,24 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
     tc.state_rate_hz = cfg.telemetry.state_rate_hz;
     tc.ros2 = cfg.telemetry.ros2;
     tc.gripper_id = cfg.gripper_id;
+    const auto& sec = cfg.telemetry.security;
+    tc.security = {sec.identity_ca,    sec.identity_certificate, sec.private_key,
+                   sec.permissions_ca, sec.governance,           sec.permissions};
+    tc.on_duplicate = [this](const telemetry::DuplicateReport& r) { report_duplicate(*impl_, r); };
     std::string error;
     // The state source reads the controller, which exists before start() below.
     d.publisher = telemetry::Publisher::create(
         tc, [this] { return state_sample(*impl_->controller); }, &error);
-    if (d.publisher)
+    if (d.publisher) {
       d.sink = std::make_unique<TelemetrySink>(*d.publisher);
-    else
+      const telemetry::Stats st = d.publisher->stats();
+      if (!st.duplicate_detection) spdlog::warn("telemetry: {}", st.last_error);
+      if (sec.enabled())
+        spdlog::info("telemetry: DDS Security on (identity {}, permissions {})",
+                     sec.identity_certificate, sec.permissions);
+    } else {
       spdlog::error("telemetry disabled: {}", error);
+    }
   }
   domain::Settings settings{cfg.gripper_id, cfg.safety, cfg.sensing};
   d.controller = std::make_unique<domain::Controller>(std::move(settings), *d.storage, *d.driver,

@@ -37,6 +37,11 @@ void Controller::set_last_error(const std::string& message) {
   last_error_ = bounded_text(message, kMaxErrorMessageBytes);
 }
 
+void Controller::set_telemetry_conflict(const std::string& text) {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  telemetry_conflict_ = bounded_text(text, kMaxErrorMessageBytes);
+}
+
 void Controller::check_caller(const CallContext& ctx, const char* what) {
   if (ctx.is_cancelled())
     throw Cancelled("CANCELLED", std::string("the caller is gone: ") + what + " not stored");
@@ -139,6 +144,7 @@ GripperStatus Controller::state() const {
   {
     std::lock_guard<std::mutex> lock(error_mutex_);
     s.last_error = last_error_;
+    s.telemetry_conflict = telemetry_conflict_;
   }
   if (driver_state == drivers::DriverState::kError)
     s.last_error = bounded_text("[" + driver_.error_reason() + "] " + driver_.error_detail(),

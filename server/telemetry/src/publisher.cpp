@@ -4,10 +4,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "convert.hpp"
 #include "convert_ros.hpp"
+#include "duplicate.hpp"
 #include "spg/dds/domain.hpp"
 #include "spg/telemetry/telemetry.hpp"
 
@@ -45,6 +47,7 @@ struct Publisher::Impl {
   std::mutex write_mutex;  // orders events and profiles with their sequence numbers
   std::atomic<uint64_t> state_seq{0}, event_seq{0}, profile_seq{0};
   std::atomic<uint64_t> publish_errors{0}, source_errors{0}, missed{0};
+  DuplicateGuard guard;
   mutable std::mutex error_mutex;
   std::string last_error;
 
@@ -54,6 +57,7 @@ struct Publisher::Impl {
     last_error = what;
   }
   void publish_state_once();
+  void check_duplicate();
   void run();
 };
 
@@ -123,6 +127,16 @@ void Publisher::Impl::publish_state_once() {
   }
 }
 
+void Publisher::Impl::check_duplicate() {
+  const std::optional<DuplicateReport> r = guard.step(state_seq.load());
+  if (r && config.on_duplicate) {
+    try {
+      config.on_duplicate(*r);
+    } catch (...) {
+    }
+  }
+}
+
 void Publisher::Impl::run() {
   using Clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<Clock::duration>(
@@ -131,7 +145,10 @@ void Publisher::Impl::run() {
   std::unique_lock<std::mutex> lock(thread_mutex);
   while (!stop_requested) {
     lock.unlock();
-    publish_state_once();
+    check_duplicate();
+    if (!guard.yielded()) {
+      publish_state_once();
+    }
     lock.lock();
     next += period;
     const auto now = Clock::now();
@@ -164,7 +181,11 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
     if (!err.empty()) {
       return nullptr;
     }
-    if (!open_participant(config.domain_id, config.cyclonedds_config_path, &impl->dds, &err)) {
+    const SecurityFiles& sec = config.security;
+    const dds::SecurityFiles dsec{sec.identity_ca,    sec.identity_certificate, sec.private_key,
+                                  sec.permissions_ca, sec.governance,           sec.permissions};
+    if (!open_participant(config.domain_id, config.cyclonedds_config_path, dsec, &impl->dds,
+                          &err)) {
       return nullptr;
     }
     const dds_entity_t pp = impl->dds.participant.get();
@@ -185,6 +206,14 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
          !make_writer(pp, &spg_msgs_msg_dds__StiffnessProfile__desc, kRosProfileTopic,
                       durable_qos(1), &impl->ros_profile_topic, &impl->ros_profile_writer, &err))) {
       return nullptr;
+    }
+    // Samples started within a second of each other are a tie, decided by writer GUID.
+    const auto margin = static_cast<uint64_t>(config.state_rate_hz) + 1;
+    // Not fatal (e.g. permissions without subscribe on the state topic): reported in Stats.
+    std::string guard_error;
+    if (!impl->guard.create(pp, impl->state_topic.get(), impl->state_writer.get(),
+                            config.gripper_id, margin, &guard_error)) {
+      impl->last_error = "duplicate gripper_id detection off: " + guard_error;
     }
     err.clear();
     return std::unique_ptr<Publisher>(new Publisher(std::move(impl)));
@@ -228,6 +257,11 @@ bool Publisher::publish_event(const OperationEvent& event) {
   if (!impl_->config.enabled) {
     return true;
   }
+  if (impl_->guard.yielded()) {
+    impl_->fail("event not published: another writer publishes as gripper '" +
+                impl_->config.gripper_id + "' (duplicate gripper_id)");
+    return false;
+  }
   spg_dds_OperationEvent out{};
   const std::lock_guard<std::mutex> lock(impl_->write_mutex);
   to_dds(event, impl_->config.gripper_id, impl_->event_seq.fetch_add(1) + 1, &out);
@@ -252,6 +286,11 @@ bool Publisher::publish_profile(const spg::StiffnessProfile& profile, const std:
                                 const std::string& classification) {
   if (!impl_->config.enabled) {
     return true;
+  }
+  if (impl_->guard.yielded()) {
+    impl_->fail("profile not published: another writer publishes as gripper '" +
+                impl_->config.gripper_id + "' (duplicate gripper_id)");
+    return false;
   }
   try {
     ProfileBuffers buffers;
@@ -304,6 +343,11 @@ Stats Publisher::stats() const {
   s.ros2_state_subscribers = matched(impl_->ros_state_writer);
   s.ros2_event_subscribers = matched(impl_->ros_event_writer);
   s.ros2_profile_subscribers = matched(impl_->ros_profile_writer);
+  s.secure = impl_->dds.participant.valid() && !impl_->config.security.identity_ca.empty();
+  s.foreign_state_samples = impl_->guard.foreign_samples();
+  s.duplicate_yielded = impl_->guard.yielded();
+  s.duplicate_detection = impl_->guard.active();
+  s.duplicate_writer = impl_->guard.writer();
   const std::lock_guard<std::mutex> lock(impl_->error_mutex);
   s.last_error = impl_->last_error;
   return s;

@@ -23,12 +23,20 @@ class ConfigError : public std::runtime_error {
 using domain::SafetyLimits;
 using domain::SensingDefaults;
 
+/// telemetry.security: DDS Security keystore files, resolved (docs/security-dds.md).
+struct DdsSecurityConfig {
+  std::string identity_ca, identity_certificate, private_key;
+  std::string permissions_ca, governance, permissions;
+  bool enabled() const noexcept { return !identity_ca.empty(); }  ///< all six set, or none
+};
+
 struct TelemetryConfig {
   bool enabled = false;
   std::uint32_t domain_id = 0;
   std::string cyclone_config;  ///< path of the Cyclone DDS XML config, resolved
   double state_rate_hz = 100.0;
-  bool ros2 = false;  ///< also the ROS 2-shaped topics (docs/ros2.md)
+  bool ros2 = false;           ///< also the ROS 2-shaped topics (docs/ros2.md)
+  DdsSecurityConfig security;  ///< telemetry.security; none: unsecured DDS
 };
 
 struct DaemonConfig {

@@ -67,6 +67,8 @@ class Controller {
   const procedures::ActuationOwner& actuation() const noexcept { return owner_; }
   /// Vents (shutdown, start-up); never throws.
   void vent_now() noexcept;
+  /// A telemetry conflict (duplicate gripper_id on DDS) for GetState; thread-safe.
+  void set_telemetry_conflict(const std::string& text);
 
  private:
   struct Op;
@@ -97,6 +99,7 @@ class Controller {
   std::chrono::system_clock::time_point start_time_;
   mutable std::mutex error_mutex_;
   std::string last_error_;
+  std::string telemetry_conflict_;  // guarded by error_mutex_
   MeasurementSnapshot measurement_;
 };
 

@@ -144,6 +144,7 @@ struct GripperStatus {
   std::uint32_t step_count = 0;
   std::int64_t time_unix_ms = 0;
   std::optional<MockTruthView> mock_truth;
+  std::string telemetry_conflict;  ///< set_telemetry_conflict(); "" if none
 };
 
 struct DaemonInfo {

@@ -51,6 +51,20 @@ struct OperationEvent {
   int64_t timestamp_ns = 0;  ///< 0: stamped at publish time (CLOCK_REALTIME)
 };
 
+/// DDS Security keystore files (docs/security-dds.md); all empty: unsecured telemetry.
+struct SecurityFiles {
+  std::string identity_ca, identity_certificate, private_key;
+  std::string permissions_ca, governance, permissions;
+};
+
+/// A foreign writer of our gripper id was seen on the state topic (duplicate.hpp).
+struct DuplicateReport {
+  std::string writer;  ///< its GUID (hex)
+  uint64_t foreign_sequence = 0;
+  uint64_t own_sequence = 0;
+  bool yielded = false;  ///< we are the duplicate: this publisher stopped publishing
+};
+
 struct TelemetryConfig {
   bool enabled = true;                 ///< false: create() returns an inert publisher
   uint32_t domain_id = 0;              ///< DDS domain (0..232)
@@ -62,6 +76,10 @@ struct TelemetryConfig {
   /// Also publish the ROS 2-shaped topics (rt/spg/gripper_state, rt/spg/operation_event,
   /// rt/spg/stiffness_profile; types spg_msgs::msg::dds_::*_ of proto/dds/ros2.idl, keyless).
   bool ros2 = false;
+  SecurityFiles security;  ///< any path set: a secure participant (all six required)
+  /// Called on the state thread when a foreign writer of our key is first seen and when the
+  /// verdict changes to yield; must be quick and must not call stop(). May be empty.
+  std::function<void(const DuplicateReport&)> on_duplicate;
 };
 
 /// Counters since create(). Matched counts are the subscribers currently discovered.
@@ -80,7 +98,14 @@ struct Stats {
   uint32_t ros2_state_subscribers = 0;  ///< the ROS 2-shaped topics' (0 unless config.ros2)
   uint32_t ros2_event_subscribers = 0;
   uint32_t ros2_profile_subscribers = 0;
-  std::string last_error;  ///< empty if none
+  std::string last_error;            ///< empty if none
+  bool secure = false;               ///< the participant uses DDS Security
+  bool duplicate_detection = false;  ///< the reader of our own state topic exists
+  /// Duplicate gripper id: foreign state samples with our key, and whether we yielded (then no
+  /// state, event or profile is published any more).
+  uint64_t foreign_state_samples = 0;
+  bool duplicate_yielded = false;
+  std::string duplicate_writer;  ///< GUID of the last foreign writer of our key ("" if none)
 };
 
 class Publisher {
