@@ -167,12 +167,16 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
+  // No SO_REUSEPORT: a second spgd on a taken port must fail, not share the connections.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(cfg.listen, grpc::InsecureServerCredentials(), &d.port);
   builder.RegisterService(d.service.get());
   d.server = builder.BuildAndStart();
   if (!d.server || d.port == 0) {
     d.controller->vent_now();
-    throw Unavailable("LISTEN_FAILED", "cannot listen on " + cfg.listen);
+    throw Unavailable("LISTEN_FAILED", "cannot listen on " + cfg.listen +
+                                           " (address in use by another process, e.g. a second "
+                                           "spgd, or not an address of this host)");
   }
   if (auto* health = d.server->GetHealthCheckService()) {
     health->SetServingStatus(true);
