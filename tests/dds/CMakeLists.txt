@@ -17,7 +17,8 @@ set(spg_dds_scenarios test_stream.cpp test_late_and_config.cpp)
 set(spg_dds_spgd "")
 set(spg_dds_spgctl "")
 if(TARGET spgd AND TARGET spgctl)
-  list(APPEND spg_dds_scenarios test_daemon.cpp)
+  list(APPEND spg_dds_scenarios test_daemon.cpp
+    daemon_scenario.cpp sockets.cpp test_security.cpp test_confinement.cpp test_duplicate.cpp)
   set(spg_dds_spgd $<TARGET_FILE:spgd>)
   set(spg_dds_spgctl $<TARGET_FILE:spgctl>)
 endif()
@@ -28,7 +29,8 @@ target_compile_definitions(spg-telemetry-scenarios PRIVATE
   SPG_DDS_TESTPUB="$<TARGET_FILE:spg-telemetry-testpub>"
   SPG_DDS_CLIENT="$<TARGET_FILE:spg-telemetry>"
   SPG_DDS_LOOPBACK_XML="${SPG_DDS_LOOPBACK_XML}" SPG_DDS_SCRATCH="${SPG_DDS_SCRATCH}"
-  SPG_DDS_SPGD="${spg_dds_spgd}" SPG_DDS_SPGCTL="${spg_dds_spgctl}")
+  SPG_DDS_SPGD="${spg_dds_spgd}" SPG_DDS_SPGCTL="${spg_dds_spgctl}"
+  SPG_DDS_MAKE_SECURITY="${PROJECT_SOURCE_DIR}/deploy/make-dds-security.sh")
 add_dependencies(spg-telemetry-scenarios spg-telemetry-testpub spg-telemetry)
 if(TARGET spgd AND TARGET spgctl)
   add_dependencies(spg-telemetry-scenarios spgd spgctl)
