@@ -12,16 +12,19 @@ add_library(spg_dds_test_common STATIC dds_common.cpp)
 target_include_directories(spg_dds_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spg_dds_test_common PUBLIC spg::test_support PRIVATE spg_warnings)
 
-# The multi-process scenarios as gtests (test publisher, watcher, real spgd driven by spgctl).
+# The multi-process scenarios as gtests (test publisher, watcher, real spgd driven by spgctl;
+# secure DDS, bound sockets, duplicate gripper ids).
 add_executable(spg-telemetry-scenarios scenario.cpp test_stream.cpp test_late_and_config.cpp
-  test_daemon.cpp)
+  test_daemon.cpp daemon_scenario.cpp sockets.cpp test_security.cpp test_confinement.cpp
+  test_duplicate.cpp)
 target_link_libraries(spg-telemetry-scenarios PRIVATE spg_dds_test_common GTest::gtest_main
   spg_warnings)
 target_compile_definitions(spg-telemetry-scenarios PRIVATE
   SPG_DDS_TESTPUB="$<TARGET_FILE:spg-telemetry-testpub>"
   SPG_DDS_CLIENT="$<TARGET_FILE:spg-telemetry>"
   SPG_DDS_LOOPBACK_XML="${SPG_DDS_LOOPBACK_XML}" SPG_DDS_SCRATCH="${SPG_DDS_SCRATCH}"
-  SPG_DDS_SPGD="$<TARGET_FILE:spgd>" SPG_DDS_SPGCTL="$<TARGET_FILE:spgctl>")
+  SPG_DDS_SPGD="$<TARGET_FILE:spgd>" SPG_DDS_SPGCTL="$<TARGET_FILE:spgctl>"
+  SPG_DDS_MAKE_SECURITY="${PROJECT_SOURCE_DIR}/deploy/make-dds-security.sh")
 add_dependencies(spg-telemetry-scenarios spg-telemetry-testpub spg-telemetry spgd spgctl)
 gtest_discover_tests(spg-telemetry-scenarios TEST_PREFIX dds.
   PROPERTIES LABELS integration TIMEOUT 400 DISCOVERY_TIMEOUT 30)
