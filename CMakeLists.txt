@@ -45,6 +45,8 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)  # the hardware driver's Modbus devices
 if(NOT SPG_FUZZ)
   find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files are incomplete
   find_package(gRPC CONFIG REQUIRED)

@@ -20,6 +20,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
   # Python example client and plotting
   python3 python3-grpcio python3-protobuf gnuplot-nox
+  # hardware driver: Modbus devices (libmodbus) and the regulator simulator of the tests (pymodbus)
+  libmodbus-dev python3-pymodbus
 )
 
 if [ "$(id -u)" -eq 0 ]; then

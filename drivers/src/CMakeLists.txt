@@ -1,15 +1,19 @@
-# spg_drivers: the driver interface, parameters, factory, the mock simulation and the replay
-# driver, in one static library. The procedures that move the gripper live in procedures/.
+# spg_drivers: the driver interface, parameters, factory, the mock simulation, the replay
+# driver and the hardware driver (Modbus devices, the camera
+# hook), in one static library. The procedures that move the gripper live in procedures/.
 add_library(spg_drivers STATIC
   driver.cpp params.cpp factory.cpp
   mock/mock_config.cpp mock/mock_physics.cpp mock/mock_driver.cpp mock/mock_devices.cpp
   mock/tubes.cpp
-  replay/replay_driver.cpp replay/replay_recording.cpp)
+  replay/replay_driver.cpp replay/replay_recording.cpp
+  hardware/modbus_link.cpp hardware/modbus_values.cpp hardware/modbus_config.cpp
+  hardware/modbus_regulator.cpp hardware/modbus_rig.cpp hardware/hardware_driver.cpp
+  hardware/hardware_factory.cpp hardware/camera_factory.cpp)
 add_library(spg::drivers ALIAS spg_drivers)
 target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spg_drivers PUBLIC spg_core Threads::Threads ${OpenCV_LIBS}
-  PRIVATE spg_warnings spg::sim)
+  PRIVATE spg_warnings spg::sim PkgConfig::MODBUS)
 if(TARGET spg_vision)
   target_link_libraries(spg_drivers PUBLIC spg_vision)
 endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "spg/core/error.hpp"
+#include "spg/drivers/hardware.hpp"
 #include "spg/drivers/mock.hpp"
 #include "spg/drivers/replay.hpp"
 
@@ -22,7 +23,7 @@ DriverParams without_common(const DriverParams& params) {
 }
 }  // namespace
 
-std::vector<std::string> known_driver_kinds() { return {"mock", "replay"}; }
+std::vector<std::string> known_driver_kinds() { return {"mock", "replay", "hardware"}; }
 
 std::unique_ptr<Driver> make_driver(const std::string& kind, const DriverParams& params) {
   const DriverParams own = without_common(params);
@@ -31,6 +32,8 @@ std::unique_ptr<Driver> make_driver(const std::string& kind, const DriverParams&
     driver = std::make_unique<MockDriver>(MockConfig::from_params(own));
   } else if (kind == "replay") {
     driver = std::make_unique<ReplayDriver>(ReplayConfig::from_params(own));
+  } else if (kind == "hardware") {
+    driver = make_hardware_driver(own);
   } else {
     std::string known;
     for (const auto& k : known_driver_kinds()) {

@@ -4,7 +4,8 @@
 // Parameters common to every kind (the factory applies them; they can only narrow the device's
 // range): `limit_min_kpa`, `limit_max_kpa`. The hard limits are enforced inside Driver itself
 // (see driver.hpp), so no caller can command beyond them.
-// Per-kind parameters: docs/drivers.md (mock: MockConfig, replay: ReplayConfig).
+// Per-kind parameters: docs/drivers.md (mock: MockConfig, replay: ReplayConfig);
+// hardware: docs/hardware.md.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,7 +15,7 @@
 
 namespace spg::drivers {
 
-/// The kinds make_driver knows: {"mock", "replay"}.
+/// The kinds make_driver knows: {"mock", "replay", "hardware"}.
 std::vector<std::string> known_driver_kinds();
 
 /// Builds an unconfigured driver. Throws spg::InvalidArgument: "UNKNOWN_DRIVER" (naming the known

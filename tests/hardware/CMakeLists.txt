@@ -1,0 +1,13 @@
+# Tests of the hardware driver (issue 10): the Modbus register map and devices against libmodbus's
+# own server in process (unit), and spgd with driver.kind hardware against a Modbus regulator
+# simulator written with pymodbus, a separate process (integration).
+add_library(spg_hardware_test_support STATIC modbus_test_server.cpp)
+target_include_directories(spg_hardware_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spg_hardware_test_support PUBLIC PkgConfig::MODBUS Threads::Threads
+  PRIVATE spg_warnings)
+
+add_executable(spg_hardware_unit test_modbus_values.cpp test_modbus_devices.cpp
+  test_hardware_driver.cpp)
+target_link_libraries(spg_hardware_unit PRIVATE spg_drivers spg_hardware_test_support
+  GTest::gtest GTest::gtest_main spg_warnings)
+gtest_discover_tests(spg_hardware_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
