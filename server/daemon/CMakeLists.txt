@@ -3,7 +3,8 @@
 add_library(spg_server STATIC
   src/config.cpp
   src/telemetry_sink.cpp
-  src/daemon.cpp)
+  src/daemon.cpp
+  src/supervisor.cpp)
 add_library(spg::server ALIAS spg_server)
 target_include_directories(spg_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

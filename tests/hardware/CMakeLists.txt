@@ -11,3 +11,11 @@ add_executable(spg_hardware_unit test_modbus_values.cpp test_modbus_devices.cpp
 target_link_libraries(spg_hardware_unit PRIVATE spg_drivers spg_hardware_test_support
   GTest::gtest GTest::gtest_main spg_warnings)
 gtest_discover_tests(spg_hardware_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(TARGET spg_server)
+  add_executable(spg_hardware_supervisor test_supervisor.cpp)
+  target_link_libraries(spg_hardware_supervisor PRIVATE spg_server GTest::gtest GTest::gtest_main
+    spg_warnings)
+  gtest_discover_tests(spg_hardware_supervisor PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
+

@@ -18,6 +18,7 @@
 #include "spg/core/study_tables.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/drivers/factory.hpp"
+#include "spg/server/supervisor.hpp"
 #include "spg/storage/storage.hpp"
 #include "telemetry_sink.hpp"
 
@@ -71,6 +72,7 @@ struct Daemon::Impl {
   std::unique_ptr<telemetry::Publisher> publisher;
   std::unique_ptr<TelemetrySink> sink;
   std::unique_ptr<domain::Controller> controller;
+  std::unique_ptr<DriverSupervisor> supervisor;  ///< before the controller goes (declared after)
   std::unique_ptr<api::GripperService> service;
   std::unique_ptr<grpc::Server> server;
   std::string address;
@@ -126,6 +128,8 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
                                                       d.sink.get());
   // Whatever an earlier run left (a killed daemon cannot vent): start from a vented gripper.
   d.controller->vent_now();
+  d.supervisor =
+      std::make_unique<DriverSupervisor>([this] { return impl_->controller->recover_driver(); });
   if (d.publisher) d.publisher->start();
 
   d.service = std::make_unique<api::GripperService>(*d.controller);
@@ -161,6 +165,7 @@ void Daemon::shutdown(std::chrono::milliseconds grace) {
   Impl& d = *impl_;
   std::call_once(d.shutdown_once, [&] {
     spdlog::info("shutting down");
+    d.supervisor->stop();  // no reactivation from here on
     if (auto* health = d.server->GetHealthCheckService()) health->SetServingStatus(false);
     d.controller->vent_now();  // interrupts a running motion at once
     // Let the calls that run finish (an interrupted motion returns within a poll); idle client

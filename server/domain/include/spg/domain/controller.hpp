@@ -29,6 +29,13 @@ struct SweepFrame;
 
 namespace spg::domain {
 
+enum class RecoveryOutcome { kNotNeeded, kBusy, kRecovered, kFailed };
+struct RecoveryResult {
+  RecoveryOutcome outcome = RecoveryOutcome::kNotNeeded;
+  std::string reason;  ///< kFailed: the driver's reason
+  std::string detail;
+};
+
 class Controller {
  public:
   /// The driver must be configured and active. sink may be null.
@@ -67,6 +74,10 @@ class Controller {
   const procedures::ActuationOwner& actuation() const noexcept { return owner_; }
   /// Vents (shutdown, start-up); never throws.
   void vent_now() noexcept;
+  /// One recovery attempt of a driver in its error state (or left inactive by a failed attempt):
+  /// configure() + activate(), which vent. Not while a motion runs (kBusy); a held grasp the
+  /// failure ended is released first. Never throws. The daemon's supervisor calls it.
+  RecoveryResult recover_driver() noexcept;
 
  private:
   struct Op;
