@@ -21,7 +21,7 @@ PACKAGES=(
   # Python example client and plotting
   python3 python3-grpcio python3-protobuf gnuplot-nox
   # hardware driver: Modbus devices (libmodbus) and the regulator simulator of the tests (pymodbus)
-  libmodbus-dev python3-pymodbus
+  libmodbus-dev python3-pymodbus python3-serial-asyncio  # pymodbus 3.0 imports it even for TCP
 )
 
 if [ "$(id -u)" -eq 0 ]; then
