@@ -13,7 +13,9 @@ target_link_libraries(spg_hardware_unit PRIVATE spg_drivers spg_hardware_test_su
 gtest_discover_tests(spg_hardware_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(TARGET spg_server)
-  add_executable(spg_hardware_supervisor test_supervisor.cpp)
+  add_executable(spg_hardware_supervisor test_supervisor.cpp test_deploy_config.cpp)
+  target_compile_definitions(spg_hardware_supervisor PRIVATE
+    SPG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(spg_hardware_supervisor PRIVATE spg_server GTest::gtest GTest::gtest_main
     spg_warnings)
   gtest_discover_tests(spg_hardware_supervisor PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
