@@ -17,7 +17,7 @@ noise. Switches, read from the control file (JSON, polled every 20 ms; absent ke
   delay_ms: N       answers every request N ms late
   alarm: N          the status register's value
 State for the tests: --state file (JSON: setpoint_kpa, pressure_kpa, vent, writes, vents,
-requests, listening, stuck), rewritten atomically every 20 ms. The bound address goes to
+requests, listening and the switches in force), rewritten atomically every 20 ms. The bound address goes to
 --address-file ("127.0.0.1:PORT"), written atomically once listening. Ends on SIGTERM / SIGINT.
 """
 import argparse
@@ -109,7 +109,9 @@ class Regulator(IModbusSlaveContext):
         self.step()
         return {"setpoint_kpa": self.setpoint, "pressure_kpa": self.pressure, "vent": self.vent,
                 "writes": self.writes, "vents": self.vents, "requests": self.requests,
-                "listening": listening, "stuck": bool(self.control.get("stuck"))}
+                "listening": listening, "stuck": bool(self.control.get("stuck")),
+                "exception": int(self.control.get("exception", 0)),
+                "delay_ms": int(self.control.get("delay_ms", 0))}
 
 
 def exception_manipulator(device):

@@ -101,6 +101,8 @@ SimState SimCell::sim_state() const {
   s.vents = static_cast<int>(field(j, "vents"));
   s.listening = field(j, "listening") > 0.5;
   s.stuck = field(j, "stuck") > 0.5;
+  s.exception = static_cast<int>(field(j, "exception"));
+  s.delay_ms = static_cast<int>(field(j, "delay_ms"));
   return s;
 }
 

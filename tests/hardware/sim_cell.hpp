@@ -20,6 +20,8 @@ struct SimState {
   int vents = 0;
   bool listening = false;
   bool stuck = false;
+  int exception = 0;
+  int delay_ms = 0;
 };
 
 class SimCell {

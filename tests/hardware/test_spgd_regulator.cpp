@@ -2,7 +2,7 @@
 // regulator part of the job through gRPC (no camera: fit from a table, grasp by pressure,
 // release), and the faults: the regulator dropped mid-motion (UNAVAILABLE with the reason, reads
 // served, vent attempted, reconnect with back-off, the next motion succeeds) and a stuck sensor
-// (the settle rule's reason, the gripper vented).
+// (the settle rule's reason, the gripper vented); exception responses and slow answers.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -100,9 +100,12 @@ TEST(SpgdRegulator, ARegulatorDroppedMidMotionIsUnavailableThenReconnects) {
     EXPECT_EQ(e.code(), grpc::StatusCode::UNAVAILABLE) << e.what();
     EXPECT_EQ(e.reason(), "DEVICE_LOST") << e.what();
   }
-  const std::string log = cell.spgd_log();
-  EXPECT_NE(log.find("vent failed"), std::string::npos) << log;
-  EXPECT_NE(log.find("recovery attempt"), std::string::npos) << log;
+  // The motion's vent was attempted; the supervisor keeps trying (both logged).
+  auto logged = [&](const char* text) {
+    return eventually([&] { return cell.spgd_log().find(text) != std::string::npos; }, 10s);
+  };
+  EXPECT_TRUE(logged("vent failed")) << cell.spgd_log();
+  EXPECT_TRUE(logged("recovery attempt 2 failed")) << cell.spgd_log();
 
   // The regulator comes back: the supervisor reconnects, activation vents it.
   cell.control("{}");
@@ -128,6 +131,39 @@ TEST(SpgdRegulator, AStuckSensorFailsTheSettleRuleAndVents) {
   }
   EXPECT_TRUE(sim_shows(cell, [](const SimState& s) { return s.vent && s.setpoint_kpa == 0.0; }));
   EXPECT_EQ(c.get_state().state().driver_state(), "ACTIVE");  // a sensor fault, not a lost device
+}
+
+/// Grasps and expects UNAVAILABLE with `reason`.
+void expect_unavailable(client::Client& c, const std::string& reason) {
+  try {
+    c.grasp(by_pressure(30.0));
+    ADD_FAILURE() << "the grasp succeeded; expected " << reason;
+  } catch (const RpcError& e) {
+    EXPECT_EQ(e.code(), grpc::StatusCode::UNAVAILABLE) << e.what();
+    EXPECT_EQ(e.reason(), reason) << e.what();
+  }
+}
+
+TEST(SpgdRegulator, ExceptionResponsesAndSlowAnswersAreDeviceFaultsUntilTheyStop) {
+  SimCell cell("answers");
+  auto& c = cell.client();
+  auto active = [&] { return c.get_state().state().driver_state() == "ACTIVE"; };
+  cell.control(R"({"exception": 2})");  // illegal data address: the map does not fit the device
+  ASSERT_TRUE(sim_shows(cell, [](const SimState& s) { return s.exception == 2; }));
+  expect_unavailable(c, "DEVICE_EXCEPTION");
+  EXPECT_NE(c.get_state().state().last_error().find("Illegal data address"), std::string::npos)
+      << state_text(c);
+  cell.control("{}");
+  ASSERT_TRUE(eventually(active, 30s)) << state_text(c);
+
+  cell.control(R"({"delay_ms": 700})");  // beyond the 300 ms response timeout
+  ASSERT_TRUE(sim_shows(cell, [](const SimState& s) { return s.delay_ms == 700; }));
+  expect_unavailable(c, "DEVICE_LOST");
+  EXPECT_NE(c.get_state().state().last_error().find("timed out"), std::string::npos)
+      << state_text(c);
+  cell.control("{}");
+  ASSERT_TRUE(eventually(active, 60s)) << state_text(c) << cell.spgd_log();
+  EXPECT_EQ(c.grasp(by_pressure(15.0)).outcome(), v1::GRASP_OUTCOME_APPLIED);
 }
 
 }  // namespace
