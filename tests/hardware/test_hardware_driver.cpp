@@ -5,6 +5,7 @@
 #include "fake_camera.hpp"
 #include "hardware_test_util.hpp"
 #include "modbus_test_server.hpp"
+#include "spg/core/error.hpp"
 #include "spg/drivers/hardware.hpp"
 #include "spg/drivers/modbus.hpp"
 
@@ -140,6 +141,55 @@ TEST(HardwareDriver, CameraFramesCarryThePressureAndALostCameraIsAnError) {
   ASSERT_TRUE(d.configure());
   ASSERT_TRUE(d.activate());
   EXPECT_TRUE(d.capture().ok());
+}
+
+TEST(HardwareDriver, TheRigMovesThroughTheDriverAndALostRigIsAnError) {
+  auto srv = std::make_unique<ModbusTestServer>();
+  // A stage that is always where it was told (feedback = set-point), load cell 0.25 N (uint16 mN).
+  srv->set_after([](const test::ModbusRequest&, modbus_mapping_t& m) {
+    m.tab_input_registers[30] = m.tab_registers[30];
+    m.tab_input_registers[40] = 250;
+  });
+  HardwareDevices d = devices(*srv);
+  RigMap map;
+  map.position_setpoint = {
+      30, RegisterTable::kHolding, ValueType::kUint16, WordOrder::kHighFirst, 0.01, 0.0};
+  map.position = {30, RegisterTable::kInput, ValueType::kUint16, WordOrder::kHighFirst, 0.01, 0.0};
+  map.force = {40, RegisterTable::kInput, ValueType::kUint16, WordOrder::kHighFirst, 0.001, 0.0};
+  map.max_deflection_mm = 8.0;
+  d.rig = make_modbus_rig({test::local_endpoint(srv->port(), 100, 1), map});
+  HardwareDriver drv(std::move(d));
+  EXPECT_TRUE(drv.capabilities().has_rig);
+  EXPECT_DOUBLE_EQ(drv.capabilities().rig_max_deflection_mm, 8.0);
+  ASSERT_TRUE(drv.configure());
+  ASSERT_TRUE(drv.activate());
+  ASSERT_TRUE(drv.rig_move_to_mm(test::test_key(), 2.5));
+  srv->with_map([](modbus_mapping_t& m) { EXPECT_EQ(m.tab_registers[30], 250); });
+  EXPECT_DOUBLE_EQ(drv.rig_read_force_n().value, 0.25);
+  EXPECT_EQ(drv.rig_move_to_mm(test::test_key(), 9.0).reason, "RIG_OUT_OF_RANGE");
+  EXPECT_EQ(drv.state(), DriverState::kActive);  // a refused move is not a device failure
+  srv.reset();
+  EXPECT_EQ(drv.rig_move_to_mm(test::test_key(), 1.0).reason, "DEVICE_LOST");
+  EXPECT_EQ(drv.state(), DriverState::kError);
+}
+
+TEST(HardwareParams, TheRigKeysBuildAModbusRig) {
+  DriverParams p{{"regulator_setpoint_register", "0"},
+                 {"regulator_pressure_register", "0"},
+                 {"rig", "modbus"},
+                 {"rig_port", "1503"},
+                 {"rig_position_setpoint_register", "30"},
+                 {"rig_position_register", "30"},
+                 {"rig_force_register", "40"},
+                 {"rig_max_deflection_mm", "12"}};
+  const auto cfg = rig_config_from_params(p);
+  EXPECT_EQ(cfg.endpoint.port, 1503);
+  EXPECT_EQ(cfg.map.force.table, RegisterTable::kInput);
+  auto drv = make_hardware_driver(p);
+  EXPECT_TRUE(drv->capabilities().has_rig);
+  EXPECT_DOUBLE_EQ(drv->capabilities().rig_max_deflection_mm, 12.0);
+  p.set("rig_force_register", "");
+  EXPECT_THROW(make_hardware_driver(p), InvalidArgument);
 }
 
 }  // namespace
