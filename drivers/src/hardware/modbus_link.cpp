@@ -75,7 +75,7 @@ Status ModbusLink::transact(const std::string& what, int unit,
   const int attempts = 1 + std::max(0, endpoint_.retries);
   for (int attempt = 0; attempt < attempts; ++attempt) {
     if (Status c = connect(); !c.ok) {
-      last = c.detail;
+      last = c.detail.substr(endpoint_.describe().size() + 2);  // the endpoint is named below
       refused = false;
       continue;
     }
