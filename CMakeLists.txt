@@ -51,6 +51,8 @@ find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files 
 find_package(gRPC CONFIG REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)  # the hardware driver's Modbus devices
 if(NOT SPG_FUZZ)
   find_package(CycloneDDS REQUIRED)
   find_package(CLI11 REQUIRED)

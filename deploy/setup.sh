@@ -24,6 +24,8 @@ PACKAGES=(
   python3 python3-grpcio python3-protobuf gnuplot-nox
   # Debian packages of spg (cpack -G DEB: dpkg-shlibdeps computes their dependencies)
   dpkg-dev
+  # hardware driver: Modbus devices (libmodbus) and the regulator simulator of the tests (pymodbus)
+  libmodbus-dev python3-pymodbus python3-serial-asyncio  # pymodbus 3.0 imports it even for TCP
 )
 
 if [ "$(id -u)" -eq 0 ]; then
