@@ -12,24 +12,20 @@ target_link_libraries(spg_hardware_unit PRIVATE spg_drivers spg_hardware_test_su
   GTest::gtest GTest::gtest_main spg_warnings)
 gtest_discover_tests(spg_hardware_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-if(TARGET spg_server)
-  add_executable(spg_hardware_supervisor test_supervisor.cpp test_deploy_config.cpp)
-  target_compile_definitions(spg_hardware_supervisor PRIVATE
-    SPG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(spg_hardware_supervisor PRIVATE spg_server GTest::gtest GTest::gtest_main
-    spg_warnings)
-  gtest_discover_tests(spg_hardware_supervisor PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-endif()
+add_executable(spg_hardware_supervisor test_supervisor.cpp test_deploy_config.cpp)
+target_compile_definitions(spg_hardware_supervisor PRIVATE
+  SPG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(spg_hardware_supervisor PRIVATE spg_server GTest::gtest GTest::gtest_main
+  spg_warnings)
+gtest_discover_tests(spg_hardware_supervisor PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-if(TARGET spgd AND TARGET spg_client AND Python3_EXECUTABLE)
-  add_executable(spg_hardware_integration test_spgd_regulator.cpp sim_cell.cpp)
-  target_compile_definitions(spg_hardware_integration PRIVATE
-    SPG_TEST_SPGD="$<TARGET_FILE:spgd>"
-    SPG_TEST_PYTHON="${Python3_EXECUTABLE}"
-    SPG_TEST_MODBUS_SIM="${CMAKE_CURRENT_SOURCE_DIR}/modbus_regulator_sim.py")
-  target_link_libraries(spg_hardware_integration PRIVATE spg::test_support spg_client
-    GTest::gtest GTest::gtest_main spg_warnings)
-  add_dependencies(spg_hardware_integration spgd)
-  gtest_discover_tests(spg_hardware_integration PROPERTIES LABELS integration TIMEOUT 300
-    DISCOVERY_TIMEOUT 30)
-endif()
+add_executable(spg_hardware_integration test_spgd_regulator.cpp sim_cell.cpp)
+target_compile_definitions(spg_hardware_integration PRIVATE
+  SPG_TEST_SPGD="$<TARGET_FILE:spgd>"
+  SPG_TEST_PYTHON="${Python3_EXECUTABLE}"
+  SPG_TEST_MODBUS_SIM="${CMAKE_CURRENT_SOURCE_DIR}/modbus_regulator_sim.py")
+target_link_libraries(spg_hardware_integration PRIVATE spg::test_support spg_client
+  GTest::gtest GTest::gtest_main spg_warnings)
+add_dependencies(spg_hardware_integration spgd)
+gtest_discover_tests(spg_hardware_integration PROPERTIES LABELS integration TIMEOUT 300
+  DISCOVERY_TIMEOUT 30)
