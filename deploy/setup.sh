@@ -8,6 +8,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   # RPC and serialisation
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
+  # gRPC's own .proto files (health, reflection v1/v1alpha): reflection describes health; v1
+  grpc-proto
   # science and vision (aruco lives in the contrib modules)
   libeigen3-dev libopencv-dev libopencv-contrib-dev
   # telemetry: Cyclone DDS C API, idlc, ddsperf

@@ -3,13 +3,16 @@
 add_library(spg_server STATIC
   src/config.cpp
   src/telemetry_sink.cpp
+  src/reflection_v1.cpp
   src/daemon.cpp)
 add_library(spg::server ALIAS spg_server)
 target_include_directories(spg_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(spg_server
   PUBLIC spg_domain spg_api spg_storage spg_drivers
-  PRIVATE spg_warnings spg_telemetry gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp
+  PRIVATE spg_warnings spg_telemetry gRPC::grpc++ gRPC::grpc++_reflection spg_grpc_health_proto
+          spg_grpc_reflection_v1_proto
+          yaml-cpp
           spdlog::spdlog Threads::Threads)
 
 add_executable(spgd src/main.cpp)

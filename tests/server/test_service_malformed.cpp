@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 
+#include "google/rpc/error_details.pb.h"
 #include "service_fixture.hpp"
 
 namespace spg::server::testing {
@@ -58,6 +59,14 @@ class MalformedTest : public ServiceTest {
         << r.status.error_message();
     EXPECT_EQ(r.detail.reason(), "MALFORMED_REQUEST");
     EXPECT_EQ(r.detail.domain(), "spg.v1");
+    // The standard details agree (google.rpc.Status, first detail google.rpc.ErrorInfo).
+    google::rpc::Status standard;
+    google::rpc::ErrorInfo info;
+    ASSERT_TRUE(standard.ParseFromString(r.status.error_details()));
+    ASSERT_GE(standard.details_size(), 1);
+    ASSERT_TRUE(standard.details(0).UnpackTo(&info));
+    EXPECT_EQ(info.reason(), "MALFORMED_REQUEST");
+    EXPECT_EQ(info.domain(), "spg");
   }
 
   int model_count() {

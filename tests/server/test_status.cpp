@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "google/rpc/error_details.pb.h"
 #include "spg/api/status.hpp"
 
 namespace spg::api {
@@ -58,6 +59,46 @@ TEST(Status, RunRpcReturnsOkOrTheMappedStatus) {
   const grpc::Status s = run_rpc(nullptr, [] { throw NotFound("PROFILE_NOT_FOUND", "no p"); });
   EXPECT_EQ(s.error_code(), grpc::StatusCode::NOT_FOUND);
   EXPECT_EQ(s.error_message(), "[PROFILE_NOT_FOUND] no p");
+}
+
+TEST(Status, StandardStatusCarriesTheSameFacts) {
+  const auto info = map(std::make_exception_ptr(
+      FieldOutOfRange("target_force_n", "TARGET_UNREACHABLE", "too much", 0.0, 1.95)));
+  const google::rpc::Status st = standard_status(info);
+  EXPECT_EQ(st.code(), 11);
+  EXPECT_EQ(st.message(), "[TARGET_UNREACHABLE] too much");
+  ASSERT_EQ(st.details_size(), 3);
+  google::rpc::ErrorInfo ei;
+  ASSERT_TRUE(st.details(0).UnpackTo(&ei));
+  EXPECT_EQ(st.details(0).type_url(), "type.googleapis.com/google.rpc.ErrorInfo");
+  EXPECT_EQ(ei.reason(), "TARGET_UNREACHABLE");
+  EXPECT_EQ(ei.domain(), "spg");
+  EXPECT_EQ(ei.metadata().at("field"), "target_force_n");
+  EXPECT_EQ(ei.metadata().at("range_lo"), "0");
+  EXPECT_EQ(ei.metadata().at("range_hi"), "1.95");
+  google::rpc::BadRequest bad;
+  ASSERT_TRUE(st.details(1).UnpackTo(&bad));
+  ASSERT_EQ(bad.field_violations_size(), 1);
+  EXPECT_EQ(bad.field_violations(0).field(), "target_force_n");
+  v1::ErrorDetail detail;
+  ASSERT_TRUE(st.details(2).UnpackTo(&detail));
+  EXPECT_EQ(detail.SerializeAsString(), info.detail.SerializeAsString());
+
+  const auto busy =
+      standard_status(map(std::make_exception_ptr(MotionInProgress("Grasp", "op-9"))));
+  ASSERT_EQ(busy.details_size(), 2);  // no field: no BadRequest
+  ASSERT_TRUE(busy.details(0).UnpackTo(&ei));
+  EXPECT_EQ(ei.metadata().at("running_operation"), "Grasp");
+  EXPECT_EQ(ei.metadata().at("running_operation_id"), "op-9");
+  EXPECT_EQ(ei.metadata().count("field"), 0u);
+}
+
+TEST(Status, GrpcStatusCarriesTheStandardDetails) {
+  const grpc::Status s = run_rpc(nullptr, [] { throw NotFound("PROFILE_NOT_FOUND", "no p"); });
+  google::rpc::Status st;
+  ASSERT_TRUE(st.ParseFromString(s.error_details()));
+  EXPECT_EQ(st.code(), 5);
+  EXPECT_EQ(st.message(), s.error_message());
 }
 
 }  // namespace

@@ -1,10 +1,13 @@
-# spg_proto: the generated C++ messages and gRPC stubs of package spg.v1 (no project warnings).
+# spg_proto: the generated C++ messages and gRPC stubs of package spg.v1, and our wire-compatible
+# copies of google.rpc.Status / ErrorInfo / BadRequest (proto/google/rpc; no project warnings).
 get_filename_component(SPG_PROTO_IMPORT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(SPG_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/error.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/model.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/profile.proto
-  ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto
+  ${SPG_PROTO_IMPORT_ROOT}/google/rpc/status.proto
+  ${SPG_PROTO_IMPORT_ROOT}/google/rpc/error_details.proto)
 
 add_library(spg_proto STATIC ${SPG_PROTO_FILES})
 set(SPG_PROTO_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)

@@ -29,7 +29,9 @@ StatusInfo status_from_exception(const std::exception_ptr& error, bool deadline)
 grpc::Status to_grpc_status(const StatusInfo& info, grpc::ServerContext* ctx) noexcept {
   try {
     if (ctx != nullptr) ctx->AddTrailingMetadata(kErrorTrailerKey, info.detail.SerializeAsString());
-    return grpc::Status(info.code, info.message);
+    if (info.code == grpc::StatusCode::OK) return grpc::Status::OK;
+    // gRPC sends the third argument as the `grpc-status-details-bin` trailer.
+    return grpc::Status(info.code, info.message, standard_status(info).SerializeAsString());
   } catch (...) {
     return grpc::Status(grpc::StatusCode::INTERNAL, "failed to build the error status");
   }

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include "grpc/health/v1/health.pb.h"
+#include "reflection_v1.hpp"
 #include "spg/api/service.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/core/error.hpp"
@@ -72,6 +74,7 @@ struct Daemon::Impl {
   std::unique_ptr<TelemetrySink> sink;
   std::unique_ptr<domain::Controller> controller;
   std::unique_ptr<api::GripperService> service;
+  std::unique_ptr<ReflectionV1> reflection_v1;
   std::unique_ptr<grpc::Server> server;
   std::string address;
   int port = 0;
@@ -130,10 +133,19 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
 
   d.service = std::make_unique<api::GripperService>(*d.controller);
   grpc::EnableDefaultHealthCheckService(true);
+  // The default health service is not built on the C++ descriptors: naming one of health.proto's
+  // messages links its descriptor into the generated pool, which reflection serves.
+  (void)grpc::health::v1::HealthCheckRequest::descriptor();
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   builder.AddListeningPort(cfg.listen, grpc::InsecureServerCredentials(), &d.port);
   builder.RegisterService(d.service.get());
+  // The services this server has, for reflection v1's list_services (v1alpha asks the server).
+  d.reflection_v1 = std::make_unique<ReflectionV1>(
+      std::vector<std::string>{v1::Gripper::service_full_name(), "grpc.health.v1.Health",
+                               "grpc.reflection.v1alpha.ServerReflection",
+                               grpc::reflection::v1::ServerReflection::service_full_name()});
+  builder.RegisterService(d.reflection_v1.get());
   d.server = builder.BuildAndStart();
   if (!d.server || d.port == 0) {
     d.controller->vent_now();
