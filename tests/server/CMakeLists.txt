@@ -6,7 +6,8 @@ gtest_discover_tests(test_server_units PROPERTIES LABELS unit)
 
 # The real Daemon (mock driver, temporary SQLite, 127.0.0.1:0) and a real client channel.
 add_executable(test_server_service test_service_errors.cpp test_service_motion.cpp
-  test_service_limits.cpp test_service_malformed.cpp test_service_standard_status.cpp)
+  test_service_limits.cpp test_service_malformed.cpp test_service_standard_status.cpp
+  test_service_progress.cpp)
 target_link_libraries(test_server_service PRIVATE spg_server GTest::gtest_main spg_warnings)
 target_compile_definitions(test_server_service PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
 gtest_discover_tests(test_server_service PROPERTIES LABELS integration RUN_SERIAL TRUE

@@ -4,7 +4,7 @@
 
 #include <utility>
 
-#include "spg/v1/gripper.grpc.pb.h"
+#include "client_impl.hpp"
 #include "status_names.hpp"
 
 namespace spg::client {
@@ -35,11 +35,18 @@ v1::ErrorDetail detail_of(const grpc::Status& status, const grpc::ClientContext&
 
 const char* status_code_name(grpc::StatusCode code) { return v1::status_code_name(code); }
 
-RpcError::RpcError(grpc::StatusCode code, std::string status_message, v1::ErrorDetail detail)
+RpcError::RpcError(grpc::StatusCode code, std::string status_message, v1::ErrorDetail detail,
+                   std::string status_details)
     : std::runtime_error(std::string(status_code_name(code)) + ": " + status_message),
       code_(code),
       status_message_(std::move(status_message)),
-      detail_(std::move(detail)) {}
+      detail_(std::move(detail)),
+      status_details_(std::move(status_details)) {}
+
+RpcError error_of(const grpc::Status& status, const grpc::ClientContext& context) {
+  return RpcError(status.error_code(), status.error_message(), detail_of(status, context),
+                  status.error_details());
+}
 
 std::string describe(const RpcError& error) {
   std::string text = error.code_name();
@@ -57,11 +64,6 @@ std::string describe(const RpcError& error) {
   return text;
 }
 
-struct Client::Impl {
-  std::shared_ptr<grpc::Channel> channel;
-  std::unique_ptr<v1::Gripper::Stub> stub;
-};
-
 namespace {
 
 template <class Response, class Request, class Method>
@@ -71,9 +73,7 @@ Response invoke(v1::Gripper::Stub& stub, Method method, const Request& request,
   context.set_deadline(std::chrono::system_clock::now() + timeout);
   Response response;
   const grpc::Status status = (stub.*method)(&context, request, &response);
-  if (!status.ok()) {
-    throw RpcError(status.error_code(), status.error_message(), detail_of(status, context));
-  }
+  if (!status.ok()) throw error_of(status, context);
   return response;
 }
 

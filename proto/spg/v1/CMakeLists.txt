@@ -5,6 +5,7 @@ set(SPG_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/error.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/model.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/profile.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/progress.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto
   ${SPG_PROTO_IMPORT_ROOT}/google/rpc/status.proto
   ${SPG_PROTO_IMPORT_ROOT}/google/rpc/error_details.proto)

@@ -6,8 +6,10 @@
 
 namespace spg::api {
 
-domain::CallContext call_context(grpc::ServerContext* ctx) {
+domain::CallContext call_context(grpc::ServerContext* ctx,
+                                 std::function<void(const domain::Progress&)> progress) {
   domain::CallContext c;
+  c.progress = std::move(progress);
   c.deadline_passed = [ctx] { return deadline_passed(ctx); };
   c.cancelled = [ctx] { return ctx->IsCancelled() || deadline_passed(ctx); };
   c.peer = ctx->peer();
@@ -34,17 +36,19 @@ void fill(const domain::Page<Record>& page, Response* r, Field* field) {
 
 }  // namespace
 
-void GripperService::handle(Ctx* c, const v1::FitSPAModelRequest& q, v1::FitSPAModelResponse* r) {
-  *r = to_response(ctl_.fit_model(to_command(q), call_context(c)));
+void GripperService::handle(Ctx* c, const v1::FitSPAModelRequest& q, v1::FitSPAModelResponse* r,
+                            const ProgressFn& progress) {
+  *r = to_response(ctl_.fit_model(to_command(q), call_context(c, progress)));
 }
 
 void GripperService::handle(Ctx* c, const v1::SenseStiffnessRequest& q,
-                            v1::SenseStiffnessResponse* r) {
-  *r = to_response(ctl_.sense(to_command(q), call_context(c)));
+                            v1::SenseStiffnessResponse* r, const ProgressFn& progress) {
+  *r = to_response(ctl_.sense(to_command(q), call_context(c, progress)));
 }
 
-void GripperService::handle(Ctx* c, const v1::GraspRequest& q, v1::GraspResponse* r) {
-  *r = to_response(ctl_.grasp(to_command(q), call_context(c)));
+void GripperService::handle(Ctx* c, const v1::GraspRequest& q, v1::GraspResponse* r,
+                            const ProgressFn& progress) {
+  *r = to_response(ctl_.grasp(to_command(q), call_context(c, progress)));
 }
 
 void GripperService::handle(Ctx* c, const v1::ReleaseRequest&, v1::ReleaseResponse* r) {

@@ -55,6 +55,16 @@ std::vector<CalibrationPoint> Controller::rig_points(const RigGrid& grid, const 
     return procedures::run_rig_calibration(motion, plan, [&](const procedures::RigProgress& p) {
       motion.set_progress(static_cast<std::uint32_t>(p.point),
                           static_cast<std::uint32_t>(p.points));
+      if (!ctx.progress) return;
+      Progress out;
+      out.operation_id = op.id;
+      out.operation = "FitSPAModel";
+      out.phase = "rig_point";
+      out.step = static_cast<std::uint32_t>(p.point) + 1;  // the point about to be measured
+      out.steps = static_cast<std::uint32_t>(p.points);
+      out.pressure_kpa = p.pressure_kpa;
+      out.deflection_mm = p.deflection_mm;
+      ctx.report(out);
     });
   });
 }

@@ -54,6 +54,24 @@ GraspPrediction plan_for(const Target& t, const GraspPlanner* planner) {
   return GraspPrediction{t.value, drivers::kNaN, drivers::kNaN};
 }
 
+/// The n-th measurement of a grasp as progress (in closed loop, iteration n of the bound).
+Progress reading_progress(const procedures::TipReading& m, const std::string& op_id,
+                          std::uint32_t n, const procedures::GraspLoopPlan& loop,
+                          double commanded_kpa) {
+  Progress out;
+  out.operation_id = op_id;
+  out.operation = "Grasp";
+  out.phase = "measured";
+  out.step = n;
+  out.steps = loop.closed_loop ? loop.closed_loop->max_iterations : 1;
+  out.pressure_kpa = commanded_kpa;
+  if (m.valid) {
+    out.deflection_mm = m.deflection_mm;
+    out.force_n = m.force_n;
+  }
+  return out;
+}
+
 }  // namespace
 
 GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ctx) {
@@ -102,6 +120,7 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
           command.max_iterations.value_or(settings_.safety.closed_loop_max_iterations);
       loop.closed_loop = t;
     }
+    std::uint32_t readings = 0;
     const procedures::GraspExecution run = [&] {
       try {
         return owner_.perform("Grasp", op.id, ctx.cancelled, [&](procedures::Motion& motion) {
@@ -109,6 +128,9 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
               motion, loop, spa, pipeline_ ? &*pipeline_ : nullptr, planner ? &*planner : nullptr,
               [&](const procedures::TipReading& m) {
                 measurement_.set(m.left_mm, m.right_mm, m.valid ? m.force_n : drivers::kNaN);
+                if (ctx.progress)
+                  ctx.report(reading_progress(m, op.id, ++readings, loop,
+                                              owner_.snapshot().commanded_pressure_kpa));
               });
         });
       } catch (...) {

@@ -61,6 +61,24 @@ int frames_per_step(const SenseCommand& command, const SensingDefaults& d) {
   return static_cast<int>(std::max<std::uint32_t>(1, frames));
 }
 
+/// A sweep callback as progress: step k is 1-based (the rest frame is step 0, "done" is the
+/// last); "measured" carries the frame's deflection and the force note_frame just recorded.
+Progress sweep_progress(const procedures::SweepProgress& p, const std::string& op_id,
+                        std::uint32_t steps, const TipMeasurement& latest) {
+  Progress out;
+  out.operation_id = op_id;
+  out.operation = "SenseStiffness";
+  out.phase = p.phase;
+  out.step = p.step < 0 ? 0u : std::min(static_cast<std::uint32_t>(p.step) + 1, steps);
+  out.steps = steps;
+  out.pressure_kpa = p.pressure_kpa;
+  if (p.frame && p.frame->valid) {
+    out.deflection_mm = p.frame->deflection.symmetric_mm;
+    out.force_n = latest.force_n;
+  }
+  return out;
+}
+
 }  // namespace
 
 void Controller::note_frame(const procedures::SweepFrame& frame, const SpaModel& spa) noexcept {
@@ -96,6 +114,7 @@ StiffnessProfile Controller::run_sensing(const SenseCommand& command, const Call
               const auto k = static_cast<std::uint32_t>(std::max(0, p.step));
               motion.set_progress(k, steps);
               if (p.frame) note_frame(*p.frame, model.left);
+              if (ctx.progress) ctx.report(sweep_progress(p, op.id, steps, latest_measurement()));
               if (sink_ && p.phase == "capture")
                 sink_->operation(OpEvent::kProgress, op.id, "SenseStiffness", ctx.peer, k + 1,
                                  steps, "");

@@ -6,6 +6,7 @@
 #include <grpcpp/support/status_code_enum.h>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,8 @@ const char* status_code_name(grpc::StatusCode code);
 /// A call that did not return OK.
 class RpcError : public std::runtime_error {
  public:
-  RpcError(grpc::StatusCode code, std::string status_message, v1::ErrorDetail detail);
+  RpcError(grpc::StatusCode code, std::string status_message, v1::ErrorDetail detail,
+           std::string status_details = {});
 
   grpc::StatusCode code() const noexcept { return code_; }
   const char* code_name() const noexcept { return status_code_name(code_); }
@@ -31,16 +33,22 @@ class RpcError : public std::runtime_error {
   /// "[REASON]" prefix when the trailer is absent.
   const v1::ErrorDetail& detail() const noexcept { return detail_; }
   const std::string& reason() const noexcept { return detail_.reason(); }
+  /// The serialised google.rpc.Status of the `grpc-status-details-bin` trailer (empty if none).
+  const std::string& status_details() const noexcept { return status_details_; }
 
  private:
   grpc::StatusCode code_;
   std::string status_message_;
   v1::ErrorDetail detail_;
+  std::string status_details_;
 };
 
 /// "CODE: REASON: text (field F)" for people: the "[REASON] " prefix of the message folded in,
 /// the request field at fault appended when the text does not name it.
 std::string describe(const RpcError& error);
+
+/// Sees each OperationProgress of a *Stream call as it arrives, on the calling thread.
+using ProgressFn = std::function<void(const v1::OperationProgress&)>;
 
 struct ClientOptions {
   std::string address = "127.0.0.1:50051";  ///< host:port of spgd
@@ -65,6 +73,13 @@ class Client {
   v1::FitSPAModelResponse fit_model(const v1::FitSPAModelRequest& request) const;
   v1::SenseStiffnessResponse sense(const v1::SenseStiffnessRequest& request = {}) const;
   v1::GraspResponse grasp(const v1::GraspRequest& request) const;
+  /// The same operations through their *Stream RPCs: `progress` sees every step as it happens;
+  /// the result (or RpcError) is the unary call's.
+  v1::FitSPAModelResponse fit_model(const v1::FitSPAModelRequest& request,
+                                    const ProgressFn& progress) const;
+  v1::SenseStiffnessResponse sense(const v1::SenseStiffnessRequest& request,
+                                   const ProgressFn& progress) const;
+  v1::GraspResponse grasp(const v1::GraspRequest& request, const ProgressFn& progress) const;
   v1::ReleaseResponse release() const;
   v1::StopResponse stop() const;
   v1::GetStateResponse get_state() const;

@@ -36,5 +36,6 @@ v1::ReleaseResponse to_response(const domain::ReleaseResult& result);
 v1::StopResponse to_response(const domain::StopResult& result);
 v1::GripperState to_proto(const domain::GripperStatus& status);
 v1::GetInfoResponse to_proto(const domain::DaemonInfo& info);
+v1::OperationProgress to_proto(const domain::Progress& progress);
 
 }  // namespace spg::api

@@ -5,12 +5,15 @@
 // is not UTF-8) are INVALID_ARGUMENT MALFORMED_REQUEST with the ErrorDetail trailer, not gRPC's
 // bare INTERNAL. serve() reads, calls the typed handle() overload (converts the request with
 // requests.hpp, calls the domain, converts the result) and writes the response, inside run_rpc()
-// (status.hpp), which maps every failure.
+// (status.hpp), which maps every failure. The *Stream methods (split streamed) do the same for
+// the three long operations, writing each domain::Progress as it happens, then the result.
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 
+#include "spg/api/requests.hpp"
 #include "spg/api/status.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/v1/gripper.grpc.pb.h"
@@ -20,7 +23,7 @@ namespace spg::api {
 /// Thrown when a request's bytes do not parse as `type_name`: INVALID_ARGUMENT MALFORMED_REQUEST.
 [[noreturn]] void throw_malformed(const std::string& type_name);
 
-class GripperService final : public v1::Gripper::StreamedUnaryService {
+class GripperService final : public v1::Gripper::StreamedService {
  public:
   explicit GripperService(domain::Controller& controller) : ctl_(controller) {}
 
@@ -51,12 +54,26 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
   SPG_API_UNARY(DeleteProfile, v1::DeleteProfileRequest, Empty)
   SPG_API_UNARY(DeleteTemplate, v1::DeleteTemplateRequest, Empty)
 #undef SPG_API_UNARY
+  template <class Req, class Event>
+  using Split = grpc::ServerSplitStreamer<Req, Event>;
+#define SPG_API_STREAM(Method, Req, Event)                                       \
+  grpc::Status Streamed##Method##Stream(Ctx* c, Split<Req, Event>* s) override { \
+    return serve_stream<Req, Event>(c, s);                                       \
+  }
+  SPG_API_STREAM(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelEvent)
+  SPG_API_STREAM(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessEvent)
+  SPG_API_STREAM(Grasp, v1::GraspRequest, v1::GraspEvent)
+#undef SPG_API_STREAM
 
   /// One unary call on any stream with `bool Read(Req*)` (false: the bytes do not parse) and
   /// `bool Write(const Resp&)`: gRPC's ServerUnaryStreamer, or the request fuzzer's bytes.
   /// The response is written only when the status is OK.
   template <class Req, class Resp, class S>
   grpc::Status serve(Ctx* ctx, S* stream) noexcept;
+  /// One streamed operation: reads the request, writes an Event{progress} per domain step and
+  /// then Event{result}; a failure ends the stream with the mapped status.
+  template <class Req, class Event, class S>
+  grpc::Status serve_stream(Ctx* ctx, S* stream) noexcept;
 
   /// Calls of this service running now (the daemon's shutdown waits for them, not for idle
   /// connections).
@@ -68,10 +85,24 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
     return serve<Req, Resp, Stream<Req, Resp>>(ctx, stream);
   }
 
-  // The typed handlers: convert, call the domain, convert. They throw; serve() maps.
-  void handle(Ctx* c, const v1::FitSPAModelRequest& q, v1::FitSPAModelResponse* r);
-  void handle(Ctx* c, const v1::SenseStiffnessRequest& q, v1::SenseStiffnessResponse* r);
-  void handle(Ctx* c, const v1::GraspRequest& q, v1::GraspResponse* r);
+  /// Counts a call in in_flight_ while it runs.
+  struct Counted {
+    std::atomic<std::size_t>& n;
+    explicit Counted(std::atomic<std::size_t>& count) : n(count) { ++n; }
+    ~Counted() { --n; }
+    Counted(const Counted&) = delete;
+    Counted& operator=(const Counted&) = delete;
+  };
+  using ProgressFn = std::function<void(const domain::Progress&)>;
+
+  // The typed handlers: convert, call the domain, convert. They throw; serve() maps. The
+  // operations also take a follower of their progress (the *Stream methods).
+  void handle(Ctx* c, const v1::FitSPAModelRequest& q, v1::FitSPAModelResponse* r,
+              const ProgressFn& progress = {});
+  void handle(Ctx* c, const v1::SenseStiffnessRequest& q, v1::SenseStiffnessResponse* r,
+              const ProgressFn& progress = {});
+  void handle(Ctx* c, const v1::GraspRequest& q, v1::GraspResponse* r,
+              const ProgressFn& progress = {});
   void handle(Ctx* c, const v1::ReleaseRequest& q, v1::ReleaseResponse* r);
   void handle(Ctx* c, const v1::StopRequest& q, v1::StopResponse* r);
   void handle(Ctx* c, const v1::GetStateRequest& q, v1::GetStateResponse* r);
@@ -95,13 +126,7 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
 
 template <class Req, class Resp, class S>
 grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
-  struct Counted {
-    std::atomic<std::size_t>& n;
-    explicit Counted(std::atomic<std::size_t>& count) : n(count) { ++n; }
-    ~Counted() { --n; }
-    Counted(const Counted&) = delete;
-    Counted& operator=(const Counted&) = delete;
-  } counted(in_flight_);
+  const Counted counted(in_flight_);
   Resp response;
   const grpc::Status status = run_rpc(ctx, [&] {
     Req request;
@@ -112,7 +137,27 @@ grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
   return status;
 }
 
-/// The call's cancellation (client cancel or deadline) and peer, for the domain.
-domain::CallContext call_context(grpc::ServerContext* ctx);
+template <class Req, class Event, class S>
+grpc::Status GripperService::serve_stream(Ctx* ctx, S* stream) noexcept {
+  const Counted counted(in_flight_);
+  return run_rpc(ctx, [&] {
+    Req request;
+    if (!stream->Read(&request)) throw_malformed(Req::default_instance().GetTypeName());
+    Event last;
+    // The domain calls this on this thread while the motion runs; a failed write means the
+    // client has gone, which the call's cancellation reports to the motion.
+    handle(ctx, request, last.mutable_result(), [stream](const domain::Progress& p) {
+      Event event;
+      *event.mutable_progress() = to_proto(p);
+      stream->Write(event);
+    });
+    stream->Write(last);
+  });
+}
+
+/// The call's cancellation (client cancel or deadline) and peer, for the domain, and who follows
+/// its progress (empty: nobody).
+domain::CallContext call_context(grpc::ServerContext* ctx,
+                                 std::function<void(const domain::Progress&)> progress = {});
 
 }  // namespace spg::api

@@ -17,13 +17,35 @@
 
 namespace spg::domain {
 
+/// One step of a running operation as it happens (the *Stream RPCs, progress.proto).
+struct Progress {
+  std::string operation_id;
+  std::string operation;   ///< "SenseStiffness", "Grasp", "FitSPAModel"
+  std::string phase;       ///< sweep phases, "measured", "rig_point" (progress.proto)
+  std::uint32_t step = 0;  ///< 1-based; 0 before the first step
+  std::uint32_t steps = 0;
+  double pressure_kpa = drivers::kNaN;
+  double deflection_mm = drivers::kNaN;
+  double force_n = drivers::kNaN;
+};
+
 /// What a call brings besides its command.
 struct CallContext {
   std::function<bool()> cancelled;        ///< client cancel or deadline; empty: never
   std::function<bool()> deadline_passed;  ///< empty: no deadline
   std::string peer;
+  /// Sees each step of a motion, on the motion's thread, while it runs; empty: nobody follows.
+  /// Must not throw and should return quickly (the motion waits for it).
+  std::function<void(const Progress&)> progress;
   bool is_cancelled() const { return cancelled && cancelled(); }
   bool is_past_deadline() const { return deadline_passed && deadline_passed(); }
+  void report(const Progress& p) const noexcept {
+    if (!progress) return;
+    try {
+      progress(p);
+    } catch (...) {  // a follower's failure is not the motion's
+    }
+  }
 };
 
 // ---- FitSPAModel ----
