@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "errors.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 
 namespace spg::ctl {
 
@@ -16,6 +18,18 @@ const client::Client& Context::client() {
     client_ = std::make_unique<client::Client>(options);
   }
   return *client_;
+}
+
+client::ProgressFn Context::progress() {
+  const ProgressMode mode = progress_mode(global.progress, global.stderr_is_tty, global.json);
+  if (mode == ProgressMode::kNone) return {};
+  view_ = std::make_shared<ProgressView>(err, mode);
+  auto view = view_;
+  return [view](const v1::OperationProgress& p) { view->show(p); };
+}
+
+void Context::end_progress() {
+  if (view_) view_->finish();
 }
 
 void Context::print(const google::protobuf::Message& message, const std::function<void()>& human) {
@@ -36,21 +50,31 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+        bool stderr_is_tty) {
   Context ctx(out, err);
+  ctx.global.stderr_is_tty = stderr_is_tty;
   CLI::App app("spgctl: command line client of spgd, the soft pneumatic gripper daemon", "spgctl");
   app.fallthrough();
   app.require_subcommand(1);
   app.footer(
-      "Exit status: 0 success; 1 the call failed (stderr: CODE: REASON: message); 2 usage error;\n"
-      "3 local failure (unreadable file, gnuplot).");
+      "Exit status: 0 success; 1 the call failed (stderr: CODE: REASON: message; with --json a\n"
+      "JSON object: code, code_number, reason, message, details); 2 usage error; 3 local failure\n"
+      "(unreadable file, gnuplot). Progress of sense, grasp --closed-loop and fit-model --rig\n"
+      "goes to stderr (--progress).");
   app.add_option("--address", ctx.global.address, "spgd address host:port")
       ->capture_default_str();
   app.add_option("--timeout", ctx.global.timeout_s, "deadline of each call, seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--json", ctx.global.json,
-               "print the response as proto3 JSON (proto field names, defaults included)");
+               "print the response as proto3 JSON (proto field names, defaults included) and a "
+               "failure as one JSON object on stderr");
+  app.add_option("--progress", ctx.global.progress,
+                 "progress of long operations on stderr: auto (bar on a terminal, lines "
+                 "otherwise, none with --json), bar, lines, none")
+      ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
+      ->capture_default_str();
 
   add_system_commands(app, ctx);
   add_model_commands(app, ctx);
@@ -61,7 +85,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
   // Name an unknown subcommand (CLI11 would only say that one is required).
   for (size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--address" || args[i] == "--timeout") {
+    if (args[i] == "--address" || args[i] == "--timeout" || args[i] == "--progress") {
       ++i;
       continue;
     }
@@ -88,16 +112,19 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     err << "spgctl: " << e.what() << "\n(see spgctl --help)\n";
     return kExitUsage;
   } catch (const UsageError& e) {
-    err << "spgctl: " << e.what() << '\n';
+    ctx.end_progress();
+    report_local_error(ctx, "USAGE_ERROR", e.what());
     return kExitUsage;
   } catch (const client::RpcError& e) {
-    err << client::describe(e) << '\n';
+    ctx.end_progress();
+    if (ctx.global.json)
+      err << error_json(e) << '\n';
+    else
+      err << client::describe(e) << '\n';
     return kExitRpc;
-  } catch (const LocalError& e) {
-    err << "spgctl: " << e.what() << '\n';
-    return kExitLocal;
-  } catch (const std::exception& e) {
-    err << "spgctl: " << e.what() << '\n';
+  } catch (const std::exception& e) {  // LocalError and anything else from this side
+    ctx.end_progress();
+    report_local_error(ctx, "LOCAL_ERROR", e.what());
     return kExitLocal;
   }
   return kExitOk;

@@ -1,8 +1,9 @@
 #pragma once
 // spgctl: every RPC of spgd's spg.v1 Gripper service as a subcommand.
 //
-// Exit status: 0 success; 1 the call failed (stderr: "CODE: REASON: message"); 2 usage error;
-// 3 a local failure (unreadable file, plotting tool failed).
+// Exit status: 0 success; 1 the call failed (stderr: "CODE: REASON: message", or with --json one
+// JSON object {"code", "code_number", "reason", "message", "details"}); 2 usage error; 3 a local
+// failure (unreadable file, plotting tool failed).
 #include <google/protobuf/message.h>
 
 #include <CLI/CLI.hpp>
@@ -36,6 +37,8 @@ struct GlobalOptions {
   std::string address = "127.0.0.1:50051";
   double timeout_s = 60.0;
   bool json = false;
+  std::string progress = "auto";  ///< progress.hpp
+  bool stderr_is_tty = false;     ///< set by main() for the real stderr
 };
 
 /// What a subcommand's action gets: the options, the streams and a client built on demand.
@@ -47,11 +50,16 @@ class Context {
   std::ostream& out;
   std::ostream& err;
   const client::Client& client();
+  /// The follower of a streamed operation's progress (--progress, progress.hpp), drawing on err.
+  client::ProgressFn progress();
+  /// Ends a progress bar's line (before the result is printed).
+  void end_progress();
   /// Prints `message` as JSON when --json, else runs `human`.
   void print(const google::protobuf::Message& message, const std::function<void()>& human);
 
  private:
   std::unique_ptr<client::Client> client_;
+  std::shared_ptr<class ProgressView> view_;
 };
 
 /// Each registers its subcommands; the actions run after parsing, inside run().
@@ -63,7 +71,9 @@ void add_template_commands(CLI::App& app, Context& ctx);  // templates
 void add_plot_commands(CLI::App& app, Context& ctx);      // plot
 
 /// Parses argv, runs the chosen subcommand, returns the exit status.
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `stderr_is_tty`: err is a terminal (the progress bar's auto mode).
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+        bool stderr_is_tty = false);
 
 /// Whole file as text; throws LocalError naming the path.
 std::string read_text_file(const std::string& path);

@@ -75,7 +75,11 @@ void add_grasp_commands(CLI::App& app, Context& ctx) {
     request.set_dry_run(a->dry_run);
     request.set_closed_loop(a->closed_loop);
     request.set_max_iterations(a->max_iterations);
-    const auto r = ctx.client().grasp(request);
+    // A closed loop runs iteration by iteration: follow it (GraspStream).
+    const bool follow = a->closed_loop && !a->dry_run;
+    const auto r =
+        follow ? ctx.client().grasp(request, ctx.progress()) : ctx.client().grasp(request);
+    ctx.end_progress();
     ctx.print(r, [&] { print_grasp(ctx.out, r); });
   });
 }

@@ -33,7 +33,10 @@ void fit(Context& ctx, const FitArgs& a) {
   request.set_name(a.name);
   request.set_activate(a.activate);
   request.set_outlier_t(a.outlier_t);
-  const auto r = ctx.client().fit_model(request);
+  // The rig runs point by point: follow it (FitSPAModelStream).
+  const auto r =
+      a.rig ? ctx.client().fit_model(request, ctx.progress()) : ctx.client().fit_model(request);
+  ctx.end_progress();
   ctx.print(r, [&] {
     print_model(ctx.out, r.model());
     if (r.model().rejected_points().empty()) print_rejected(ctx.out, r.rejected_points());

@@ -48,7 +48,8 @@ void add_sense_commands(CLI::App& app, Context& ctx) {
     request.set_settle_timeout_ms(a->settle_timeout_ms);
     request.set_frames_per_step(a->frames);
     request.set_name(a->name);
-    const auto r = ctx.client().sense(request);
+    const auto r = ctx.client().sense(request, ctx.progress());
+    ctx.end_progress();
     ctx.print(r, [&] { print_profile(ctx.out, r.profile()); });
   });
 

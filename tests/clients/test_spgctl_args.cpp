@@ -92,6 +92,16 @@ TEST(SpgctlArgs, UnreachableServerGivesTheStatusNameOnStderr) {
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
+TEST(SpgctlArgs, WithJsonAFailureIsOneJsonObjectOnStderr) {
+  const auto r = spgctl({"--json", "info"});
+  EXPECT_EQ(r.code, spg::ctl::kExitRpc);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.err.rfind("{\"code\":\"UNAVAILABLE\"", 0), 0u) << r.err;
+  const auto local = spgctl({"--json", "fit-model", "--table", "/nonexistent/table.csv"});
+  EXPECT_EQ(local.code, spg::ctl::kExitLocal);
+  EXPECT_EQ(local.err.rfind("{\"code\":\"LOCAL_ERROR\"", 0), 0u) << local.err;
+}
+
 TEST(SpgctlArgs, GlobalOptionsAreAcceptedAfterTheSubcommand) {
   std::ostringstream out, err;
   const int code = spg::ctl::run({"spgctl", "state", "--json", "--address", "127.0.0.1:1",

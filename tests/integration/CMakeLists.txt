@@ -18,7 +18,8 @@ target_compile_definitions(spg_integration_harness PUBLIC
 target_link_libraries(spg_integration_harness PUBLIC spg::test_support spg_client spg_drivers
   GTest::gtest PRIVATE spg_warnings SQLite::SQLite3)
 
-set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example kill9)
+set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example
+  progress_spgctl kill9)
 foreach(name ${SPG_INTEGRATION_TESTS})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp)
     continue()
@@ -33,4 +34,20 @@ foreach(name ${SPG_INTEGRATION_TESTS})
 endforeach()
 if(TARGET spg_python_stubs AND TARGET spg_it_python_example)
   add_dependencies(spg_it_python_example spg_python_stubs)
+endif()
+# The reflection client's messages (both versions) from Debian's grpc-proto, for
+# tests/integration/python/check_reflection.py, which loads them by path.
+if(TARGET spg_python_stubs AND TARGET spg_it_python_client AND SPG_GRPC_PROTO_ROOT)
+  set(grpc_py ${CMAKE_CURRENT_BINARY_DIR}/grpc_py)
+  set(refl_out)
+  foreach(v v1alpha v1)
+    list(APPEND refl_out ${grpc_py}/grpc/reflection/${v}/reflection_pb2.py)
+  endforeach()
+  add_custom_command(OUTPUT ${refl_out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${grpc_py}
+    COMMAND ${SPG_PROTOC} -I ${SPG_GRPC_PROTO_ROOT} --python_out=${grpc_py}
+            grpc/reflection/v1alpha/reflection.proto grpc/reflection/v1/reflection.proto
+    COMMENT "Generating the reflection messages for the Python reflection client" VERBATIM)
+  add_custom_target(spg_it_reflection_py DEPENDS ${refl_out})
+  add_dependencies(spg_it_python_client spg_python_stubs spg_it_reflection_py)
 endif()

@@ -1,7 +1,10 @@
 // Bad input gets a clear error and changes nothing: unreachable targets (OUT_OF_RANGE with the
 // range), NaN and negative values (INVALID_ARGUMENT naming the field), unknown ids (NOT_FOUND),
 // malformed tables (INVALID_ARGUMENT, lists unchanged), a grasp before any profile
-// (FAILED_PRECONDITION). Through the C++ client and through spgctl's exit status and stderr.
+// (FAILED_PRECONDITION). Through the C++ client and through spgctl's exit status and stderr
+// (plain, and one JSON object with --json).
+#include <google/protobuf/struct.pb.h>
+#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -224,12 +227,54 @@ TEST_F(Errors, SpgctlPrintsTheCodeAndReasonAndExitsNonZero) {
       {{"models", "activate", "nope"}, "NOT_FOUND: "},
       {{"fit-model", "--table", bad.string()}, "INVALID_ARGUMENT: "}};
   for (const auto& [args, prefix] : cases) {
-    for (bool json : {false, true}) {
-      const auto r = ctl.run(args, json);
-      EXPECT_EQ(r.exit_code, 1) << Spgctl::join(args);
-      EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << Spgctl::join(args) << ": " << r.err;
-      EXPECT_TRUE(r.out.empty()) << r.out;
-    }
+    const auto r = ctl.run(args, false);
+    EXPECT_EQ(r.exit_code, 1) << Spgctl::join(args);
+    EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << Spgctl::join(args) << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    // --json: the same failure as one JSON object on stderr, stdout empty, exit 1.
+    const auto j = ctl.run(args, true);
+    EXPECT_EQ(j.exit_code, 1) << Spgctl::join(args);
+    EXPECT_TRUE(j.out.empty()) << j.out;
+    google::protobuf::Struct e;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(j.err, &e).ok()) << j.err;
+    const auto& f = e.fields();
+    EXPECT_EQ(f.at("code").string_value() + ": ", prefix) << j.err;
+    EXPECT_FALSE(f.at("reason").string_value().empty()) << j.err;
+    EXPECT_EQ(f.at("message").string_value().rfind('[', 0), std::string::npos) << j.err;
+    const auto& details = f.at("details").list_value().values();
+    ASSERT_GE(details.size(), 2) << j.err;  // ErrorInfo first, ..., spg.v1.ErrorDetail last
+    const auto& info = details.Get(0).struct_value().fields();
+    EXPECT_EQ(info.at("@type").string_value(), "type.googleapis.com/google.rpc.ErrorInfo");
+    EXPECT_EQ(info.at("reason").string_value(), f.at("reason").string_value());
+    EXPECT_EQ(info.at("domain").string_value(), "spg");
+  }
+  {  // A named field: ErrorInfo metadata and BadRequest in the JSON details.
+    const auto j = ctl.run({"grasp", "--force", "50"}, true);
+    google::protobuf::Struct e;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(j.err, &e).ok()) << j.err;
+    EXPECT_EQ(e.fields().at("code_number").number_value(), 11);
+    EXPECT_EQ(e.fields().at("reason").string_value(), "TARGET_UNREACHABLE");
+    const auto& details = e.fields().at("details").list_value().values();
+    ASSERT_EQ(details.size(), 3) << j.err;
+    EXPECT_EQ(details.Get(0)
+                  .struct_value()
+                  .fields()
+                  .at("metadata")
+                  .struct_value()
+                  .fields()
+                  .at("field")
+                  .string_value(),
+              "target_force_n");
+    const auto& bad = details.Get(1).struct_value().fields();
+    EXPECT_EQ(bad.at("@type").string_value(), "type.googleapis.com/google.rpc.BadRequest");
+    EXPECT_EQ(bad.at("field_violations")
+                  .list_value()
+                  .values(0)
+                  .struct_value()
+                  .fields()
+                  .at("field")
+                  .string_value(),
+              "target_force_n");
   }
   // The message carries the reachable range: "OUT_OF_RANGE: TARGET_UNREACHABLE: ... 0..x".
   const auto r = ctl.run({"grasp", "--force", "50"}, false);
