@@ -1,31 +1,32 @@
-# Python stubs of spg.v1 for the example, generated at build time into the build tree with Debian's
-# protoc and grpc_python_plugin (python3-grpcio / python3-protobuf run them).
-if(NOT SPG_PROTO_FILES OR NOT SPG_PROTO_ROOT)
+# The Python client package spg_client (pyproject.toml, setup.py), built at build time into the
+# build tree with Debian's setuptools, protoc and grpc_python_plugin: <build>/clients/python/package
+# holds spg_client/, spg/v1/*_pb2*.py and google/rpc/*_pb2.py (put it on PYTHONPATH; the example
+# and the tests do). `python3 -m pip install --no-build-isolation --no-index clients/python`
+# installs the same package.
+if(NOT SPG_PROTO_FILES OR NOT SPG_PROTO_ROOT OR NOT Python3_EXECUTABLE)
   return()
 endif()
 find_program(SPG_PROTOC protoc REQUIRED)
 find_program(SPG_GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
 
-set(SPG_PYTHON_STUBS_DIR ${CMAKE_CURRENT_BINARY_DIR}/stubs CACHE INTERNAL
+set(SPG_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/package CACHE INTERNAL
+    "Built spg_client package with its generated modules (put on PYTHONPATH)")
+# Older name, kept for the tests that pass it as --stubs.
+set(SPG_PYTHON_STUBS_DIR ${SPG_PYTHON_PACKAGE_DIR} CACHE INTERNAL
     "Generated Python modules of spg.v1 (put on PYTHONPATH)")
-set(outputs)
-set(relative)
-foreach(proto ${SPG_PROTO_FILES})
-  file(RELATIVE_PATH rel ${SPG_PROTO_ROOT} ${proto})
-  string(REGEX REPLACE "\\.proto$" "" stem ${rel})
-  list(APPEND outputs ${SPG_PYTHON_STUBS_DIR}/${stem}_pb2.py
-                      ${SPG_PYTHON_STUBS_DIR}/${stem}_pb2_grpc.py)
-  list(APPEND relative ${rel})
-endforeach()
+file(GLOB SPG_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/spg_client/*.py)
+set(stamp ${CMAKE_CURRENT_BINARY_DIR}/package.stamp)
 add_custom_command(
-  OUTPUT ${outputs}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${SPG_PYTHON_STUBS_DIR}
-  COMMAND ${SPG_PROTOC} -I ${SPG_PROTO_ROOT}
-          --python_out=${SPG_PYTHON_STUBS_DIR} --grpc_python_out=${SPG_PYTHON_STUBS_DIR}
-          --plugin=protoc-gen-grpc_python=${SPG_GRPC_PYTHON_PLUGIN}
-          ${relative}
-  DEPENDS ${SPG_PROTO_FILES}
-  WORKING_DIRECTORY ${SPG_PROTO_ROOT}
-  COMMENT "Generating the spg.v1 Python stubs"
+  OUTPUT ${stamp}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${SPG_PYTHON_PACKAGE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E env SPG_PROTO_ROOT=${SPG_PROTO_ROOT} SPG_PROTOC=${SPG_PROTOC}
+          SPG_GRPC_PYTHON_PLUGIN=${SPG_GRPC_PYTHON_PLUGIN} PYTHONDONTWRITEBYTECODE=1
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/setup.py -q
+          build_py --build-lib ${SPG_PYTHON_PACKAGE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+  DEPENDS ${SPG_PROTO_FILES} ${SPG_PYTHON_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/setup.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMENT "Building the spg_client Python package (setup.py build_py)"
   VERBATIM)
-add_custom_target(spg_python_stubs ALL DEPENDS ${outputs})
+add_custom_target(spg_python_stubs ALL DEPENDS ${stamp})

@@ -14,11 +14,12 @@ target_compile_definitions(spg_integration_harness PUBLIC
   SPG_TEST_SPGCTL="$<TARGET_FILE:spgctl>"
   SPG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPG_TEST_PYTHON="${Python3_EXECUTABLE}"
-  SPG_TEST_PYTHON_STUBS="${SPG_PYTHON_STUBS_DIR}")
+  SPG_TEST_PYTHON_STUBS="${SPG_PYTHON_STUBS_DIR}"
+  SPG_TEST_GRPC_PY_STUBS="${CMAKE_CURRENT_BINARY_DIR}/grpc_py")
 target_link_libraries(spg_integration_harness PUBLIC spg::test_support spg_client spg_drivers
   GTest::gtest PRIVATE spg_warnings SQLite::SQLite3)
 
-set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example
+set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example python_client
   progress_spgctl kill9)
 foreach(name ${SPG_INTEGRATION_TESTS})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.cpp)
