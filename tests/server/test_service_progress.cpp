@@ -47,8 +47,9 @@ TEST_F(ServiceTest, SenseStreamReportsEveryStepThenTheResult) {
       measured.push_back(p.pressure_kpa());
       // The stored step's deflection is the one reported as it was measured.
       const auto& stored = profile.steps(static_cast<int>(measured.size() - 1));
-      if (std::isfinite(p.deflection_mm()))
+      if (std::isfinite(p.deflection_mm())) {
         EXPECT_NEAR(p.deflection_mm(), stored.deflection_mm(), 1e-9);
+      }
     }
     last_phase = p.phase();
   }
