@@ -50,7 +50,11 @@ std::string error_json(const client::RpcError& error) {
   (void)google::rpc::ErrorInfo::descriptor();
   (void)google::rpc::BadRequest::descriptor();
   google::rpc::Status standard;
-  if (error.status_details().empty() || !standard.ParseFromString(error.status_details()))
+  const bool have_standard =
+      !error.status_details().empty() && standard.ParseFromString(error.status_details());
+  // Without standard details (an older server): the ErrorDetail, when there is one (a call that
+  // never reached a server has none).
+  if (!have_standard && error.detail().ByteSizeLong() > 0)
     standard.add_details()->PackFrom(error.detail());
   std::string details;
   for (const auto& any : standard.details()) {

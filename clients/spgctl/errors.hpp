@@ -4,8 +4,9 @@
 //    "message": "<text without the [REASON] prefix>", "details": [ ... ]}
 // details: the google.rpc.Status details of the `grpc-status-details-bin` trailer in proto3 JSON
 // ({"@type": "type.googleapis.com/google.rpc.ErrorInfo", ...}, google.rpc.BadRequest,
-// spg.v1.ErrorDetail); only the ErrorDetail when the server sent no standard details. Failures on
-// this side use code "USAGE_ERROR" or "LOCAL_ERROR" (code_number 0, reason "", details []).
+// spg.v1.ErrorDetail); only the ErrorDetail when the server sent no standard details (none when
+// the call never reached a server). Failures on this side use code "USAGE_ERROR" or "LOCAL_ERROR"
+// (code_number 0, reason "", details []).
 #include <string>
 
 #include "app.hpp"

@@ -108,7 +108,9 @@ TEST(SpgctlArgs, GlobalOptionsAreAcceptedAfterTheSubcommand) {
                                   "--timeout", "5"},
                                  out, err);
   EXPECT_EQ(code, spg::ctl::kExitRpc) << err.str();
-  EXPECT_EQ(err.str().rfind("UNAVAILABLE", 0), 0u) << err.str();
+  // --json after the subcommand took effect: the failure is JSON.
+  EXPECT_EQ(err.str().rfind("{\"code\":\"UNAVAILABLE\",\"code_number\":14,", 0), 0u) << err.str();
+  EXPECT_NE(err.str().find("\"details\":[]}"), std::string::npos) << "no server, no details";
 }
 
 }  // namespace

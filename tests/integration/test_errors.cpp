@@ -265,9 +265,9 @@ TEST_F(Errors, SpgctlPrintsTheCodeAndReasonAndExitsNonZero) {
                   .at("field")
                   .string_value(),
               "target_force_n");
-    const auto& bad = details.Get(1).struct_value().fields();
-    EXPECT_EQ(bad.at("@type").string_value(), "type.googleapis.com/google.rpc.BadRequest");
-    EXPECT_EQ(bad.at("field_violations")
+    const auto& bad_request = details.Get(1).struct_value().fields();
+    EXPECT_EQ(bad_request.at("@type").string_value(), "type.googleapis.com/google.rpc.BadRequest");
+    EXPECT_EQ(bad_request.at("field_violations")
                   .list_value()
                   .values(0)
                   .struct_value()
