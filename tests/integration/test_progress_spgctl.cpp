@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "daemon.hpp"
+#include "spg/v1/gripper.pb.h"
 #include "spgctl_runner.hpp"
 
 namespace spg::test {
@@ -63,7 +64,7 @@ TEST(ProgressSpgctl, SenseGraspAndRigShowEachStep) {
   // Closed loop with --json and explicit lines: one line per iteration of the JSON result.
   const auto grasp = ctl.run({"--progress", "lines", "grasp", "--force", "0.5", "--closed-loop"});
   ASSERT_EQ(grasp.exit_code, 0) << grasp.err;
-  v1::GraspResponse r;
+  spg::v1::GraspResponse r;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(grasp.out, &r).ok()) << grasp.out;
   const auto iterations = progress_lines(grasp.err);
   ASSERT_EQ(iterations.size(), static_cast<size_t>(r.iterations_size())) << grasp.err;
