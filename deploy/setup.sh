@@ -8,6 +8,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   # RPC and serialisation
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
+  # gRPC's own .proto files (health, reflection v1/v1alpha): reflection describes health; v1
+  grpc-proto
   # science and vision (aruco lives in the contrib modules)
   libeigen3-dev libopencv-dev libopencv-contrib-dev
   # telemetry: Cyclone DDS C API, idlc, ddsperf
@@ -20,8 +22,9 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libsqlite3-dev
   # tests and benchmarks; clang 14 with its sanitizer and libFuzzer runtimes (tests/fuzz)
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
-  # Python example client and plotting
-  python3 python3-grpcio python3-protobuf gnuplot-nox
+  # Python client package (built with setuptools, installed with pip in a test, no index),
+  # the example, and plotting
+  python3 python3-grpcio python3-protobuf python3-setuptools python3-wheel python3-pip gnuplot-nox
   # Debian packages of spg (cpack -G DEB: dpkg-shlibdeps computes their dependencies)
   dpkg-dev
   # hardware driver: Modbus devices (libmodbus) and the regulator simulator of the tests (pymodbus)

@@ -1,5 +1,5 @@
 # spg_client: C++ client library of the spg.v1 Gripper service (deadline on every call).
-add_library(spg_client STATIC src/client.cpp src/status_names.cpp)
+add_library(spg_client STATIC src/client.cpp src/stream.cpp src/status_names.cpp)
 add_library(spg::client ALIAS spg_client)
 target_include_directories(spg_client PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

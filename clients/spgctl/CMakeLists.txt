@@ -1,7 +1,7 @@
 # spgctl: every RPC of spgd from the shell. The commands live in spgctl_lib so that the unit tests
 # (tests/clients) run the parser and the printers in-process.
 add_library(spgctl_lib STATIC
-  app.cpp output.cpp format.cpp plot.cpp
+  app.cpp output.cpp format.cpp plot.cpp progress.cpp errors.cpp
   cmd_system.cpp cmd_model.cpp cmd_sense.cpp cmd_grasp.cpp cmd_templates.cpp cmd_plot.cpp)
 add_library(spg::spgctl_lib ALIAS spgctl_lib)
 target_include_directories(spgctl_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -92,13 +92,25 @@ TEST(SpgctlArgs, UnreachableServerGivesTheStatusNameOnStderr) {
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
+TEST(SpgctlArgs, WithJsonAFailureIsOneJsonObjectOnStderr) {
+  const auto r = spgctl({"--json", "info"});
+  EXPECT_EQ(r.code, spg::ctl::kExitRpc);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.err.rfind("{\"code\":\"UNAVAILABLE\"", 0), 0u) << r.err;
+  const auto local = spgctl({"--json", "fit-model", "--table", "/nonexistent/table.csv"});
+  EXPECT_EQ(local.code, spg::ctl::kExitLocal);
+  EXPECT_EQ(local.err.rfind("{\"code\":\"LOCAL_ERROR\"", 0), 0u) << local.err;
+}
+
 TEST(SpgctlArgs, GlobalOptionsAreAcceptedAfterTheSubcommand) {
   std::ostringstream out, err;
   const int code = spg::ctl::run({"spgctl", "state", "--json", "--address", "127.0.0.1:1",
                                   "--timeout", "5"},
                                  out, err);
   EXPECT_EQ(code, spg::ctl::kExitRpc) << err.str();
-  EXPECT_EQ(err.str().rfind("UNAVAILABLE", 0), 0u) << err.str();
+  // --json after the subcommand took effect: the failure is JSON.
+  EXPECT_EQ(err.str().rfind("{\"code\":\"UNAVAILABLE\",\"code_number\":14,", 0), 0u) << err.str();
+  EXPECT_NE(err.str().find("\"details\":[]}"), std::string::npos) << "no server, no details";
 }
 
 }  // namespace

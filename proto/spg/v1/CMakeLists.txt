@@ -1,10 +1,14 @@
-# spg_proto: the generated C++ messages and gRPC stubs of package spg.v1 (no project warnings).
+# spg_proto: the generated C++ messages and gRPC stubs of package spg.v1, and our wire-compatible
+# copies of google.rpc.Status / ErrorInfo / BadRequest (proto/google/rpc; no project warnings).
 get_filename_component(SPG_PROTO_IMPORT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(SPG_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/error.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/model.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/profile.proto
-  ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/progress.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto
+  ${SPG_PROTO_IMPORT_ROOT}/google/rpc/status.proto
+  ${SPG_PROTO_IMPORT_ROOT}/google/rpc/error_details.proto)
 
 add_library(spg_proto STATIC ${SPG_PROTO_FILES})
 add_library(spg::proto ALIAS spg_proto)
@@ -34,17 +38,18 @@ target_link_libraries(spg_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 set_target_properties(spg_proto PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME proto)
 
 # Installed with the client library's package (clients/lib exports it as spg::proto): the library,
-# the generated headers under include/spg/v1, the .proto files under share/spg/proto.
-set(spg_proto_headers "")
-foreach(proto ${SPG_PROTO_FILES})
-  get_filename_component(stem ${proto} NAME_WE)
-  list(APPEND spg_proto_headers ${SPG_PROTO_GEN_DIR}/spg/v1/${stem}.pb.h
-                                ${SPG_PROTO_GEN_DIR}/spg/v1/${stem}.grpc.pb.h)
-endforeach()
+# the generated headers under include/<package path> (spg/v1, google/rpc), the .proto files under
+# share/spg/proto/<package path>.
 install(TARGETS spg_proto EXPORT spgTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
-install(FILES ${spg_proto_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spg/v1 COMPONENT dev)
-install(FILES ${SPG_PROTO_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/spg/proto/spg/v1
-  COMPONENT dev)
+foreach(proto ${SPG_PROTO_FILES})
+  file(RELATIVE_PATH rel ${SPG_PROTO_IMPORT_ROOT} ${proto})
+  get_filename_component(dir ${rel} DIRECTORY)
+  get_filename_component(stem ${rel} NAME_WE)
+  # Every file gets both (protobuf_generate runs the gRPC plugin on all of them).
+  set(headers ${SPG_PROTO_GEN_DIR}/${dir}/${stem}.pb.h ${SPG_PROTO_GEN_DIR}/${dir}/${stem}.grpc.pb.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} COMPONENT dev)
+  install(FILES ${proto} DESTINATION ${CMAKE_INSTALL_DATADIR}/spg/proto/${dir} COMPONENT dev)
+endforeach()
 
 # For clients that generate their own stubs (e.g. Python): where the .proto files live.
 set(SPG_PROTO_ROOT ${SPG_PROTO_IMPORT_ROOT} CACHE INTERNAL "Import root of the spg .proto files")
