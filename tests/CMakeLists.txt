@@ -6,7 +6,7 @@ set(SPG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # tests with a CTest label (unit, integration, bench).
 add_subdirectory(support)
 foreach(area architecture core vision drivers procedures domain server clients integration dds interop
-             load fuzz fuzz_requests)
+             load bench fuzz fuzz_requests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

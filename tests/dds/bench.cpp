@@ -5,7 +5,8 @@
 //  2. spg state stream at 1 kHz: publish-to-receive latency (one way, sample timestamp to take)
 //     measured by spg-telemetry --stats, and the publisher's CPU use (getrusage).
 //  3. With SPGD: the real daemon at telemetry.state_rate_hz 1000 (idle mock) for 4 s: its CPU
-//     from /proc/<pid>/stat and the rate and latency one subscriber receives.
+//     from /proc/<pid>/stat and the rate and latency one subscriber receives; then its CPU with
+//     no subscriber (1 kHz) and with telemetry off (the baseline), 4 s each.
 // Prints both and their ratio. Fails only if a process fails or no figure could be read.
 #include <algorithm>
 #include <cmath>
@@ -153,12 +154,17 @@ int main(int argc, char** argv) try {
                mean = json_num(stats, "mean");
   c.check(json_num(stats, "received") > 0 && std::isfinite(p50), "state latency figures read");
   c.check(std::isfinite(json_num(end, "cpu_percent")), "publisher CPU figures read");
-  DaemonFigures d;
+  DaemonFigures d, alone, off;
   if (argc == 6) {
     d = run_daemon_1khz(argv[5], client, cfg, dir, 1.0, 4.0);
     c.check(d.served, "spgd served (1 kHz state)");
     c.check(json_num(d.stats, "received") > 0, "spgd's state received");
     c.check(std::isfinite(d.cpu_percent), "spgd CPU figures read from /proc");
+    alone = run_daemon_alone(argv[5], cfg, dir, true, 1.0, 4.0);
+    off = run_daemon_alone(argv[5], cfg, dir, false, 1.0, 4.0);
+    c.check(alone.served && off.served, "spgd served (1 kHz, no subscriber; telemetry off)");
+    c.check(std::isfinite(alone.cpu_percent) && std::isfinite(off.cpu_percent),
+            "spgd CPU figures (no subscriber, telemetry off) read from /proc");
   }
 
   for (int m = 0; m < 2; ++m) {
@@ -183,11 +189,16 @@ int main(int argc, char** argv) try {
     std::printf("=== spgd (real daemon, telemetry.state_rate_hz 1000, idle mock) ===\n");
     std::printf("daemon CPU (/proc utime+stime): %.2f %% of one core (%.3f s in %.3f s); %s\n",
                 d.cpu_percent, d.cpu_s, d.wall_s, d.daemon.describe().c_str());
-    std::printf("received %.0f, %.1f Hz, sequence gaps %.0f; one way us: mean %.1f  p50 %.1f  "
-                "p99 %.1f  max %.1f\n",
-                json_num(d.stats, "received"), json_num(d.stats, "rate_hz"),
-                json_num(d.stats, "sequence_gaps"), dmean, dp50, json_num(d.stats, "p99"),
-                json_num(d.stats, "max"));
+    std::printf(
+        "received %.0f, %.1f Hz, sequence gaps %.0f; one way us: mean %.1f  p50 %.1f  "
+        "p99 %.1f  max %.1f\n",
+        json_num(d.stats, "received"), json_num(d.stats, "rate_hz"),
+        json_num(d.stats, "sequence_gaps"), dmean, dp50, json_num(d.stats, "p99"),
+        json_num(d.stats, "max"));
+    std::printf("daemon CPU, 1 kHz state, no subscriber: %.2f %% of one core (%.3f s in %.3f s)\n",
+                alone.cpu_percent, alone.cpu_s, alone.wall_s);
+    std::printf("daemon CPU, telemetry off (baseline): %.2f %% of one core (%.3f s in %.3f s)\n",
+                off.cpu_percent, off.cpu_s, off.wall_s);
   }
   std::printf("=== ratio (spg one way / ddsperf one way = rtt/2) ===\n");
   for (int m = 0; m < 2; ++m) {

@@ -34,18 +34,51 @@ long long cpu_ticks(pid_t pid) {
 
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
+std::string daemon_yaml(const std::string& cfg, bool telemetry) {
+  return std::string("listen: 127.0.0.1:0\ngripper_id: ") + kGripper +
+         "\nstorage:\n  path: \":memory:\"\n"
+         "driver:\n  kind: mock\n  object: medium\n"
+         "telemetry:\n  enabled: " +
+         (telemetry ? "true" : "false") + "\n  domain_id: 0\n  config: " + cfg +
+         "\n  state_rate_hz: 1000\n";
+}
+
+/// The CPU of `pid` over window_s (after warmup_s), into f.
+void measure_cpu(pid_t pid, double warmup_s, double window_s, DaemonFigures& f) {
+  sleep_s(warmup_s);  // discovery and the daemon's start-up out of the window
+  const long long t0 = cpu_ticks(pid);
+  const auto w0 = std::chrono::steady_clock::now();
+  sleep_s(window_s);
+  const long long t1 = cpu_ticks(pid);
+  f.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  if (t0 >= 0 && t1 >= t0) {
+    f.cpu_s = static_cast<double>(t1 - t0) / static_cast<double>(sysconf(_SC_CLK_TCK));
+    f.cpu_percent = 100.0 * f.cpu_s / f.wall_s;
+  }
+}
+
 }  // namespace
+
+DaemonFigures run_daemon_alone(const std::string& spgd, const std::string& cfg,
+                               const std::string& dir, bool telemetry, double warmup_s,
+                               double window_s) {
+  DaemonFigures f;
+  const std::string base = dir + (telemetry ? "/spgd-alone" : "/spgd-off");
+  test::write_file(base + ".yaml", daemon_yaml(cfg, telemetry));
+  test::Process daemon({spgd, "--config", base + ".yaml", "--address-file", base + ".address"},
+                       {base + ".out", base + ".err", {cyclone_env(cfg)}});
+  f.served = !test::wait_for_address(base + ".address", daemon, std::chrono::seconds(60)).empty();
+  if (f.served) measure_cpu(daemon.pid(), warmup_s, window_s, f);
+  f.daemon = daemon.stop(std::chrono::seconds(30));
+  return f;
+}
 
 DaemonFigures run_daemon_1khz(const std::string& spgd, const std::string& client,
                               const std::string& cfg, const std::string& dir, double warmup_s,
                               double window_s) {
   DaemonFigures f;
   const std::string base = dir + "/spgd";
-  test::write_file(base + ".yaml", std::string("listen: 127.0.0.1:0\ngripper_id: ") + kGripper +
-                                       "\nstorage:\n  path: \":memory:\"\n"
-                                       "driver:\n  kind: mock\n  object: medium\n"
-                                       "telemetry:\n  enabled: true\n  domain_id: 0\n  config: " +
-                                       cfg + "\n  state_rate_hz: 1000\n");
+  test::write_file(base + ".yaml", daemon_yaml(cfg, true));
   const std::string sub_out = dir + "/spgd-sub.out";
   test::Process sub({client, "--config", cfg, "--topic", "state", "--gripper-id", kGripper,
                      "--json", "--stats", "--quiet", "--duration", "60", "--idle-timeout", "2"},
@@ -54,18 +87,7 @@ DaemonFigures run_daemon_1khz(const std::string& spgd, const std::string& client
                        {base + ".out", base + ".err", {cyclone_env(cfg)}});
   const pid_t pid = daemon.pid();
   f.served = !test::wait_for_address(base + ".address", daemon, std::chrono::seconds(60)).empty();
-  if (f.served) {
-    sleep_s(warmup_s);  // discovery and the daemon's start-up out of the window
-    const long long t0 = cpu_ticks(pid);
-    const auto w0 = std::chrono::steady_clock::now();
-    sleep_s(window_s);
-    const long long t1 = cpu_ticks(pid);
-    f.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    if (t0 >= 0 && t1 >= t0) {
-      f.cpu_s = static_cast<double>(t1 - t0) / static_cast<double>(sysconf(_SC_CLK_TCK));
-      f.cpu_percent = 100.0 * f.cpu_s / f.wall_s;
-    }
-  }
+  if (f.served) measure_cpu(pid, warmup_s, window_s, f);
   f.daemon = daemon.stop(std::chrono::seconds(30));  // SIGTERM to this pid, SIGKILL past 30 s
   f.subscriber = sub.wait(std::chrono::seconds(30));
   f.stats = stats_line(sub_out, "state");

@@ -9,11 +9,11 @@
 namespace spg::ddstest {
 
 struct DaemonFigures {
-  bool served = false;      ///< spgd wrote its address
+  bool served = false;       ///< spgd wrote its address
   double cpu_s = NAN;        ///< utime + stime over the measured window
   double wall_s = NAN;       ///< the measured window (steady clock)
   double cpu_percent = NAN;  ///< of one core
-  std::string stats;        ///< spg-telemetry's --stats JSON line of the state stream ("" if none)
+  std::string stats;         ///< spg-telemetry's --stats JSON line of the state stream ("" if none)
   test::ExitStatus daemon, subscriber;
 };
 
@@ -21,5 +21,11 @@ struct DaemonFigures {
 DaemonFigures run_daemon_1khz(const std::string& spgd, const std::string& client,
                               const std::string& cfg, const std::string& dir, double warmup_s,
                               double window_s);
+
+/// spgd's CPU (idle mock, no subscriber) over window_s after warmup_s: telemetry at 1 kHz
+/// (`telemetry` true) or off. Fills served, cpu_s, wall_s, cpu_percent and daemon.
+DaemonFigures run_daemon_alone(const std::string& spgd, const std::string& cfg,
+                               const std::string& dir, bool telemetry, double warmup_s,
+                               double window_s);
 
 }  // namespace spg::ddstest
