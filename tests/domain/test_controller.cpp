@@ -126,6 +126,12 @@ TEST_F(DomainTest, GraspPlansHoldsAndReleaseVents) {
   EXPECT_EQ(plan.outcome, GraspOutcome::kPlanned);
   EXPECT_GT(plan.plan.pressure_kpa, 10.0);
   EXPECT_DOUBLE_EQ(driver_->truth().commanded_kpa, 0.0);  // a dry run moves nothing
+  // Its log row is written once, complete, under the id the result names.
+  const auto logged = storage_->list_operations({1, ""}).items;
+  ASSERT_EQ(logged.size(), 1u);
+  EXPECT_EQ(logged[0].id, plan.operation_id);
+  EXPECT_EQ(last_op_status(), "Grasp OK ");
+  EXPECT_TRUE(logged[0].end_unix_ms.has_value());
 
   GraspCommand open;
   open.target = ForceTarget{1.0};

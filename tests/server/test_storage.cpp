@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -256,6 +257,57 @@ TEST_F(TempDb, ForeignFileIsUnavailable) {
 
 TEST_F(TempDb, UnwritableFolderIsUnavailable) {
   EXPECT_THROW(Storage s((dir_ / "missing" / "x.db").string()), Unavailable);
+}
+
+// A reserved operation (a dry-run plan) is written once, complete, at its end; the ids of reserved
+// and begun operations never collide, also across a reload of the caches and a reopen.
+TEST_F(TempDb, ReservedOperationsAreRecordedWholeAndIdsNeverRepeat) {
+  std::string reserved, begun, late;
+  {
+    Storage s(path());
+    reserved = s.reserve_operation();
+    begun = s.begin_operation("SenseStiffness");
+    EXPECT_NE(reserved, begun);
+    ASSERT_EQ(s.list_operations({}).items.size(), 1u);  // the reserved one is not written yet
+    s.add_profile(profile(1.0));
+    s.delete_profile("profile-1");  // reloads the caches
+    late = s.begin_operation("Stop");
+    EXPECT_NE(late, reserved);
+    s.record_operation(reserved, "Grasp", 1234, "OK", "", "", "profile-7");
+  }
+  Storage s(path());
+  const auto ops = s.list_operations({}).items;
+  ASSERT_EQ(ops.size(), 3u);
+  const auto it =
+      std::find_if(ops.begin(), ops.end(), [&](const auto& o) { return o.id == reserved; });
+  ASSERT_NE(it, ops.end());
+  EXPECT_EQ(it->name, "Grasp");
+  EXPECT_EQ(it->start_unix_ms, 1234);
+  EXPECT_TRUE(it->end_unix_ms.has_value());
+  EXPECT_EQ(it->status_code, "OK");
+  EXPECT_EQ(it->result_id, "profile-7");
+  EXPECT_EQ(s.close_interrupted_operations(), 2);  // begun and late were never finished
+  const std::string next = s.begin_operation("Release");
+  for (const auto& o : ops) EXPECT_NE(o.id, next);
+}
+
+// The latest profile is served from memory and stays what the database holds.
+TEST_F(TempDb, LatestProfileFromMemoryFollowsAddsAndDeletes) {
+  Storage s(path());
+  StoredProfile a = profile(1.0), b = profile(2.0);
+  a.profile.object_width_mm = 11.0;
+  b.profile.object_width_mm = 22.0;
+  const StoredProfile first = s.add_profile(a);
+  const StoredProfile second = s.add_profile(b);
+  EXPECT_EQ(s.latest_profile().id, second.id);
+  EXPECT_DOUBLE_EQ(s.latest_profile().profile.object_width_mm, 22.0);
+  EXPECT_DOUBLE_EQ(s.get_profile(first.id).profile.object_width_mm, 11.0);
+  s.delete_profile(second.id);
+  EXPECT_EQ(s.latest_profile().id, first.id);
+  EXPECT_DOUBLE_EQ(s.latest_profile().profile.object_width_mm, 11.0);
+  EXPECT_THROW(s.get_profile(second.id), NotFound);
+  s.delete_profile(first.id);
+  EXPECT_THROW(s.latest_profile(), FailedPrecondition);
 }
 
 }  // namespace

@@ -57,7 +57,8 @@ GraspPrediction plan_for(const Target& t, const GraspPlanner* planner) {
 }  // namespace
 
 GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ctx) {
-  return logged("Grasp", ctx, [&](Op& op) {
+  // A plan stores nothing: its log row is written once, at its end.
+  return logged("Grasp", ctx, command.dry_run, [&](Op& op) {
     const Target target = target_of(command);
     const double lo = min_pressure_kpa(), hi = max_pressure_kpa();
     validate(command, target, lo, hi, settings_.safety.closed_loop_max_iterations);

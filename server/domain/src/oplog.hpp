@@ -13,26 +13,43 @@ struct Controller::Op {
   std::string peer;
   std::string result_id;
   bool closed = false;  ///< closed OK by the storage together with its result
+  /// Written once, at its end (an operation that stores nothing): one statement, not two.
+  bool recorded_at_end = false;
+  std::int64_t start_ms = 0;
 };
 
 /// Logs the operation (SQLite log, spdlog, event sink) around body(op); rethrows failures. The
 /// failure is described once (describe_error) for the log, last_error and the sink, bounded in
-/// size whatever the input was.
+/// size whatever the input was. With record_at_end (an operation that stores nothing, such as a
+/// dry-run plan) its log row is written once at the end instead of opened and closed.
 template <typename Body>
-auto Controller::logged(const std::string& name, const CallContext& ctx, Body&& body) {
-  Op op{storage_.begin_operation(name), name, ctx.peer, {}};
+auto Controller::logged(const std::string& name, const CallContext& ctx, bool record_at_end,
+                        Body&& body) {
+  Op op;
+  op.id = record_at_end ? storage_.reserve_operation() : storage_.begin_operation(name);
+  op.name = name;
+  op.peer = ctx.peer;
+  op.recorded_at_end = record_at_end;
+  op.start_ms = storage::now_unix_ms();
+  const auto finish = [&](const std::string& code, const std::string& reason,
+                          const std::string& message) {
+    if (op.recorded_at_end)
+      storage_.record_operation(op.id, name, op.start_ms, code, reason, message, op.result_id);
+    else
+      storage_.finish_operation(op.id, code, reason, message, op.result_id);
+  };
   spdlog::info("{} {} started (peer {})", op.id, name, ctx.peer);
   if (sink_) sink_->operation(OpEvent::kStarted, op.id, name, ctx.peer, 0, 0, "");
   try {
     auto result = body(op);
-    if (!op.closed) storage_.finish_operation(op.id, "OK", "", "", op.result_id);
+    if (!op.closed) finish("OK", "", "");
     spdlog::info("{} {} completed {}", op.id, name, op.result_id);
     if (sink_) sink_->operation(OpEvent::kCompleted, op.id, name, ctx.peer, 0, 0, "");
     return result;
   } catch (...) {
     const ErrorReport e = describe_error(std::current_exception(), ctx.is_past_deadline());
     try {
-      storage_.finish_operation(op.id, code_name(e.code), e.reason, e.message, op.result_id);
+      finish(code_name(e.code), e.reason, e.message);
     } catch (const std::exception& x) {
       spdlog::error("{}: cannot log the failure: {}", op.id, x.what());
     }

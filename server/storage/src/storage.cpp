@@ -32,13 +32,21 @@ CREATE TABLE IF NOT EXISTS operations(
   throw Error("STORAGE_ERROR", what + ": " + (db ? sqlite3_errmsg(db) : "no database"));
 }
 
-/// One prepared statement.
+/// One prepared statement: its own (finalized at the end) or a reused one (reset at the end).
 class Stmt {
  public:
   Stmt(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail(db, "prepare");
   }
-  ~Stmt() { sqlite3_finalize(stmt_); }
+  Stmt(sqlite3* db, sqlite3_stmt* reused) : db_(db), stmt_(reused), owned_(false) {}
+  ~Stmt() {
+    if (owned_) {
+      sqlite3_finalize(stmt_);
+    } else {
+      sqlite3_reset(stmt_);
+      sqlite3_clear_bindings(stmt_);
+    }
+  }
   Stmt(const Stmt&) = delete;
   Stmt& operator=(const Stmt&) = delete;
 
@@ -77,6 +85,7 @@ class Stmt {
   }
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
+  bool owned_ = true;
 };
 
 void exec(sqlite3* db, const char* sql) {
@@ -183,15 +192,38 @@ Storage::Storage(const std::string& path) {
   }
 }
 
-Storage::~Storage() { sqlite3_close(db_); }
+Storage::~Storage() {
+  for (auto& kv : statements_) sqlite3_finalize(kv.second);
+  sqlite3_close(db_);
+}
+
+sqlite3_stmt* Storage::prepared(const char* sql) const {
+  auto& s = statements_[sql];
+  if (!s && sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, &s, nullptr) != SQLITE_OK) {
+    statements_.erase(sql);
+    fail(db_, "prepare");
+  }
+  return s;
+}
 
 void Storage::load_cache_locked() {
   Stmt act(db_, "SELECT value FROM meta WHERE key='active_model_id'");
   active_model_id_.reset();
   if (act.step()) active_model_id_ = act.text(0);
-  Stmt last(db_, "SELECT id FROM profiles ORDER BY id DESC LIMIT 1");
+  Stmt last(db_, "SELECT id, body FROM profiles ORDER BY id DESC LIMIT 1");
   latest_profile_id_.reset();
-  if (last.step()) latest_profile_id_ = "profile-" + std::to_string(last.int64(0));
+  latest_profile_.reset();
+  if (last.step()) {
+    latest_profile_id_ = "profile-" + std::to_string(last.int64(0));
+    latest_profile_ = std::make_shared<const StoredProfile>(
+        wire::stored_profile_from_proto(parse<v1::StiffnessProfile>(last.text(1), "profile")));
+  }
+  // AUTOINCREMENT: rows are never reused, also those of deleted operations; nor is a reserved
+  // row not yet recorded (hence the max with the counter).
+  Stmt ops(db_,
+           "SELECT MAX(COALESCE((SELECT seq FROM sqlite_sequence WHERE name='operations'), 0), "
+           "COALESCE((SELECT MAX(id) FROM operations), 0))");
+  if (ops.step()) last_operation_row_ = std::max(last_operation_row_, ops.int64(0));
 }
 
 namespace {
@@ -218,8 +250,9 @@ void put_template(sqlite3* db, const StoredTemplate& t) {
 /// Closes an operation OK with its result (inside the caller's transaction).
 void close_ok(sqlite3* db, const std::string& operation_id, const std::string& result_id) {
   if (operation_id.empty()) return;
-  Stmt up(db, "UPDATE operations SET end_ms=?, status_code='OK', reason='', message='', "
-              "result_id=? WHERE id=?");
+  Stmt up(db,
+          "UPDATE operations SET end_ms=?, status_code='OK', reason='', message='', "
+          "result_id=? WHERE id=?");
   up.bind(1, now_unix_ms()).bind(2, result_id).bind(3, parse_id(operation_id, "op-")).run();
 }
 
@@ -253,8 +286,7 @@ bool Storage::seed_if_new(StoredModel model, const std::vector<StoredTemplate>& 
   return true;
 }
 
-StoredModel Storage::add_model(StoredModel model, bool activate,
-                               const std::string& operation_id) {
+StoredModel Storage::add_model(StoredModel model, bool activate, const std::string& operation_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   Tx tx(db_);
   StoredModel stored = insert_model(db_, std::move(model), now_unix_ms());
@@ -267,7 +299,7 @@ StoredModel Storage::add_model(StoredModel model, bool activate,
 }
 
 StoredModel Storage::get_model_locked(const std::string& id) const {
-  Stmt get(db_, "SELECT body FROM models WHERE id=?");
+  Stmt get(db_, prepared("SELECT body FROM models WHERE id=?"));
   get.bind(1, parse_id(id, "model-"));
   if (!get.step()) throw NotFound("MODEL_NOT_FOUND", "no model '" + id + "'");
   StoredModel m = decode_model(get.text(0));
@@ -344,14 +376,17 @@ StoredProfile Storage::add_profile(StoredProfile profile, const std::string& ope
   Stmt body(db_, "UPDATE profiles SET body=? WHERE id=?");
   body.bind_blob(1, wire::to_proto(profile).SerializeAsString()).bind(2, row).run();
   close_ok(db_, operation_id, profile.id);
+  auto cached = std::make_shared<const StoredProfile>(profile);
   tx.commit();
   latest_profile_id_ = profile.id;
+  latest_profile_ = std::move(cached);
   return profile;
 }
 
 StoredProfile Storage::get_profile(const std::string& id) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  Stmt get(db_, "SELECT body FROM profiles WHERE id=?");
+  if (latest_profile_ && latest_profile_->id == id) return *latest_profile_;
+  Stmt get(db_, prepared("SELECT body FROM profiles WHERE id=?"));
   get.bind(1, parse_id(id, "profile-"));
   if (!get.step()) throw NotFound("PROFILE_NOT_FOUND", "no profile '" + id + "'");
   return wire::stored_profile_from_proto(parse<v1::StiffnessProfile>(get.text(0), "profile"));
@@ -363,9 +398,14 @@ std::optional<std::string> Storage::latest_profile_id() const {
 }
 
 StoredProfile Storage::latest_profile() const {
-  const auto id = latest_profile_id();
-  if (!id) throw FailedPrecondition("NO_PROFILE", "no stiffness profile yet: run SenseStiffness");
-  return get_profile(*id);
+  std::shared_ptr<const StoredProfile> latest;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest = latest_profile_;
+  }
+  if (!latest)
+    throw FailedPrecondition("NO_PROFILE", "no stiffness profile yet: run SenseStiffness");
+  return *latest;
 }
 
 Page<StoredProfile> Storage::list_profiles(const PageRequest& page) const {
@@ -468,18 +508,35 @@ std::size_t Storage::template_count() const {
 
 std::string Storage::begin_operation(const std::string& name) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Stmt ins(db_, "INSERT INTO operations(name, start_ms) VALUES(?, ?)");
-  ins.bind(1, name).bind(2, now_unix_ms()).run();
-  return "op-" + std::to_string(sqlite3_last_insert_rowid(db_));
+  const std::int64_t row = last_operation_row_ + 1;
+  Stmt ins(db_, prepared("INSERT INTO operations(id, name, start_ms) VALUES(?, ?, ?)"));
+  ins.bind(1, row).bind(2, name).bind(3, now_unix_ms()).run();
+  last_operation_row_ = row;
+  return "op-" + std::to_string(row);
+}
+
+std::string Storage::reserve_operation() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return "op-" + std::to_string(++last_operation_row_);
+}
+
+void Storage::record_operation(const std::string& id, const std::string& name,
+                               std::int64_t start_ms, const std::string& status_code,
+                               const std::string& reason, const std::string& message,
+                               const std::string& result_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Stmt ins(db_, prepared("INSERT INTO operations(id, name, start_ms, end_ms, status_code, reason, "
+                         "message, result_id) VALUES(?, ?, ?, ?, ?, ?, ?, ?)"));
+  ins.bind(1, parse_id(id, "op-")).bind(2, name).bind(3, start_ms).bind(4, now_unix_ms());
+  ins.bind(5, status_code).bind(6, reason).bind(7, message).bind(8, result_id).run();
 }
 
 void Storage::finish_operation(const std::string& id, const std::string& status_code,
                                const std::string& reason, const std::string& message,
                                const std::string& result_id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Stmt up(db_,
-          "UPDATE operations SET end_ms=?, status_code=?, reason=?, message=?, result_id=? "
-          "WHERE id=?");
+  Stmt up(db_, prepared("UPDATE operations SET end_ms=?, status_code=?, reason=?, message=?, "
+                        "result_id=? WHERE id=?"));
   up.bind(1, now_unix_ms()).bind(2, status_code).bind(3, reason).bind(4, message);
   up.bind(5, result_id).bind(6, parse_id(id, "op-")).run();
 }

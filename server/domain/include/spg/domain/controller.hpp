@@ -71,7 +71,12 @@ class Controller {
  private:
   struct Op;
   template <typename Body>
-  auto logged(const std::string& name, const CallContext& ctx, Body&& body);
+  auto logged(const std::string& name, const CallContext& ctx, Body&& body) {
+    return logged(name, ctx, false, std::forward<Body>(body));
+  }
+  /// record_at_end: an operation that stores nothing (oplog.hpp).
+  template <typename Body>
+  auto logged(const std::string& name, const CallContext& ctx, bool record_at_end, Body&& body);
 
   StiffnessProfile run_sensing(const SenseCommand& command, const CallContext& ctx, const Op& op,
                                const GripperModel& model);

@@ -3,20 +3,24 @@
 // Items are kept as serialised spg.v1 messages plus indexed columns, but the API speaks the
 // domain's records (spg/domain/records.hpp). Every write is one transaction: a failed write leaves
 // the stored data as it was. Thread safe (one connection, serialised by a mutex). The active model
-// id and the latest profile id are kept in memory by the writers, so state reads never query.
+// id, the latest profile (id and record) and the last operation row are kept in memory by the
+// writers, so state reads and plans never query; statements are prepared once and reused.
 //
 // Ids are canonical: "model-<n>", "profile-<n>", "op-<n>" with n a decimal without leading zeros;
 // any other spelling is not found. Listings are newest first (templates by label) and paged:
 // page tokens are opaque strings handed back by the previous page.
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "spg/domain/records.hpp"
 
 struct sqlite3;
+struct sqlite3_stmt;
 
 namespace spg::storage {
 
@@ -62,7 +66,7 @@ class Storage {
   /// `operation_id` as for add_model.
   StoredProfile add_profile(StoredProfile profile, const std::string& operation_id = {});
   StoredProfile get_profile(const std::string& id) const;
-  StoredProfile latest_profile() const;
+  StoredProfile latest_profile() const;  ///< from memory
   std::optional<std::string> latest_profile_id() const;
   Page<StoredProfile> list_profiles(const PageRequest& page) const;
   void delete_profile(const std::string& id);
@@ -79,6 +83,13 @@ class Storage {
 
   // Operation log.
   std::string begin_operation(const std::string& name);
+  /// An operation id, not yet written: record_operation() writes the whole row later, in one
+  /// statement (for an operation that stores nothing, e.g. a dry-run plan; a daemon killed
+  /// before it is recorded leaves no row, and an unused id is a gap in the ids).
+  std::string reserve_operation();
+  void record_operation(const std::string& id, const std::string& name, std::int64_t start_ms,
+                        const std::string& status_code, const std::string& reason,
+                        const std::string& message, const std::string& result_id);
   void finish_operation(const std::string& id, const std::string& status_code,
                         const std::string& reason, const std::string& message,
                         const std::string& result_id);
@@ -91,11 +102,16 @@ class Storage {
   class Tx;
   void load_cache_locked();
   StoredModel get_model_locked(const std::string& id) const;
+  /// The prepared statement of `sql` (a string literal: its address is the key), reused.
+  sqlite3_stmt* prepared(const char* sql) const;
 
   mutable std::mutex mutex_;
   sqlite3* db_ = nullptr;
-  std::optional<std::string> active_model_id_;    ///< cache, written under mutex_
-  std::optional<std::string> latest_profile_id_;  ///< cache, written under mutex_
+  std::optional<std::string> active_model_id_;           ///< cache, written under mutex_
+  std::optional<std::string> latest_profile_id_;         ///< cache, written under mutex_
+  std::shared_ptr<const StoredProfile> latest_profile_;  ///< cache of that record
+  std::int64_t last_operation_row_ = 0;                  ///< highest row handed out
+  mutable std::unordered_map<const char*, sqlite3_stmt*> statements_;
 };
 
 /// Milliseconds since the Unix epoch, now.
