@@ -56,7 +56,8 @@ void GripperService::handle(Ctx* c, const v1::StopRequest&, v1::StopResponse* r)
 }
 
 void GripperService::handle(Ctx*, const v1::GetStateRequest&, v1::GetStateResponse* r) {
-  *r->mutable_state() = to_proto(ctl_.state());
+  v1::GripperState state = to_proto(ctl_.state());
+  r->mutable_state()->Swap(&state);
 }
 
 void GripperService::handle(Ctx*, const v1::GetInfoRequest&, v1::GetInfoResponse* r) {

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <type_traits>
 
 #include "spg/api/status.hpp"
 #include "spg/domain/controller.hpp"
@@ -108,7 +109,12 @@ grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
     if (!stream->Read(&request)) throw_malformed(Req::default_instance().GetTypeName());
     handle(ctx, request, &response);
   });
-  if (status.ok()) stream->Write(response);  // false: the client has gone; nothing to do
+  if (status.ok()) {  // false: the client has gone; nothing to do
+    if constexpr (std::is_same_v<S, Stream<Req, Resp>>)
+      stream->WriteLast(response, grpc::WriteOptions());  // sent with the status, as unary is
+    else
+      stream->Write(response);
+  }
   return status;
 }
 
