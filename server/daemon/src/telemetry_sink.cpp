@@ -54,7 +54,7 @@ void TelemetrySink::profile(const StiffnessProfile& profile, const std::string& 
 telemetry::StateSample state_sample(const domain::Controller& controller) noexcept {
   telemetry::StateSample s;
   try {
-    const domain::GripperStatus st = controller.state();
+    const domain::GripperStatus st = controller.brief_state();
     switch (st.kind) {
       case domain::StateKind::kBusy:
         s.state = st.operation == "Grasp" ? telemetry::GripperStateKind::kGrasping

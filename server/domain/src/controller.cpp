@@ -115,10 +115,9 @@ MockTruthView mock_truth_of(const drivers::MockDriver& mock) {
 
 }  // namespace
 
-GripperStatus Controller::state() const {
+GripperStatus Controller::brief_state() const {
   const procedures::ActuationSnapshot snap = owner_.snapshot();
   GripperStatus s;
-  s.gripper_id = settings_.gripper_id;
   const auto driver_state = driver_.state();
   if (driver_state == drivers::DriverState::kError)
     s.kind = StateKind::kFault;
@@ -133,20 +132,26 @@ GripperStatus Controller::state() const {
   const auto p = driver_.read_pressure_kpa();
   s.pressure_kpa = p.ok() ? p.value : drivers::kNaN;
   s.commanded_pressure_kpa = snap.commanded_pressure_kpa;
-  s.active_model_id = storage_.active_model_id().value_or("");
-  s.latest_profile_id = storage_.latest_profile_id().value_or("");
   s.driver_state = drivers::to_string(driver_state);
-  {
-    std::lock_guard<std::mutex> lock(error_mutex_);
-    s.last_error = last_error_;
-  }
   if (driver_state == drivers::DriverState::kError)
     s.last_error = bounded_text("[" + driver_.error_reason() + "] " + driver_.error_detail(),
                                 kMaxErrorMessageBytes);
-  if (const auto* mock = dynamic_cast<const drivers::MockDriver*>(&driver_))
-    s.mock_truth = mock_truth_of(*mock);
   s.step_index = snap.step_index;
   s.step_count = snap.step_count;
+  return s;
+}
+
+GripperStatus Controller::state() const {
+  GripperStatus s = brief_state();
+  s.gripper_id = settings_.gripper_id;
+  s.active_model_id = storage_.active_model_id().value_or("");
+  s.latest_profile_id = storage_.latest_profile_id().value_or("");
+  if (s.kind != StateKind::kFault) {
+    std::lock_guard<std::mutex> lock(error_mutex_);
+    s.last_error = last_error_;
+  }
+  if (const auto* mock = dynamic_cast<const drivers::MockDriver*>(&driver_))
+    s.mock_truth = mock_truth_of(*mock);
   s.time_unix_ms = storage::now_unix_ms();
   return s;
 }

@@ -53,6 +53,10 @@ class Controller {
 
   // Reads (never wait for a motion).
   GripperStatus state() const;
+  /// What the telemetry's state sample needs (kind, operation, pressures, steps, driver state,
+  /// the driver's fault text): no storage, no mock truth, so no lock the RPC path's storage or
+  /// the operation log holds; cheap at 1 kHz. The other fields are left empty.
+  GripperStatus brief_state() const;
   DaemonInfo info() const;
   StoredModel get_model(const std::string& id) const;  ///< empty id: the active model
   Page<StoredModel> list_models(const PageRequest& page) const;
