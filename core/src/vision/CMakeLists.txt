@@ -8,6 +8,6 @@ add_library(spg_vision STATIC
   detection.cpp
   pipeline.cpp
   deflection.cpp)
-target_link_libraries(spg_vision PUBLIC spg_core ${OpenCV_LIBS} PRIVATE spg_warnings)
+target_link_libraries(spg_vision PUBLIC spg_core ${OpenCV_LIBS} PRIVATE Threads::Threads spg_warnings)
 target_include_directories(spg_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(spg_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)

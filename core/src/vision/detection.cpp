@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <tuple>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 namespace spg::vision::detail {
 namespace {
@@ -138,11 +138,14 @@ MarkerFound refine(const cv::Mat& g, const std::vector<cv::Point2f>& c, double s
   }
   // The white plate must surround the marker on all four sides: a darker side means something
   // (the object) covers the plate there and may cover the border too.
-  const double lmin = *std::min_element(light, light + 4), lmax = *std::max_element(light, light + 4);
+  const double lmin = *std::min_element(light, light + 4),
+               lmax = *std::max_element(light, light + 4);
   if (lmin < 0.7 * lmax) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "plate around the marker not uniform: side brightness %.0f vs "
-                  "%.0f (min/max must be >= 0.7)", lmin, lmax);
+    std::snprintf(buf, sizeof buf,
+                  "plate around the marker not uniform: side brightness %.0f vs "
+                  "%.0f (min/max must be >= 0.7)",
+                  lmin, lmax);
     m.reason = kTipOccluded;
     m.detail = buf;
     return m;
@@ -162,15 +165,19 @@ MarkerFound refine(const cv::Mat& g, const std::vector<cv::Point2f>& c, double s
   const double r2 = std::max(len[1], len[3]) / std::max(1e-9, std::min(len[1], len[3]));
   if (r1 > opt.max_side_ratio || r2 > opt.max_side_ratio || worst > 0.75) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "marker outline irregular: side ratios %.3f %.3f (max %.3f), "
-                  "edge fit rms %.2f px (max 0.75)", r1, r2, opt.max_side_ratio, worst);
+    std::snprintf(buf, sizeof buf,
+                  "marker outline irregular: side ratios %.3f %.3f (max %.3f), "
+                  "edge fit rms %.2f px (max 0.75)",
+                  r1, r2, opt.max_side_ratio, worst);
     m.reason = kTipOccluded;
     m.detail = buf;
     return m;
   }
   // The projective centre of a square is the intersection of its diagonals.
-  const Line d1{m.corners[0], (m.corners[2] - m.corners[0]) / cv::norm(m.corners[2] - m.corners[0])};
-  const Line d2{m.corners[1], (m.corners[3] - m.corners[1]) / cv::norm(m.corners[3] - m.corners[1])};
+  const Line d1{m.corners[0],
+                (m.corners[2] - m.corners[0]) / cv::norm(m.corners[2] - m.corners[0])};
+  const Line d2{m.corners[1],
+                (m.corners[3] - m.corners[1]) / cv::norm(m.corners[3] - m.corners[1])};
   if (!intersect(d1, d2, &m.centre)) {
     m.reason = kTipOccluded;
     m.detail = "degenerate marker outline";
@@ -182,19 +189,32 @@ MarkerFound refine(const cv::Mat& g, const std::vector<cv::Point2f>& c, double s
 
 }  // namespace
 
-TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt) {
-  static const cv::Ptr<cv::aruco::DetectorParameters> params = detector_parameters();
-  const int f = opt.detection_downscale;
-  cv::Mat small = grey;
-  if (f > 1) cv::resize(grey, small, cv::Size(grey.cols / f, grey.rows / f), 0, 0, cv::INTER_AREA);
+namespace {
+
+struct Detected {
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
-  cv::aruco::detectMarkers(small, dictionary(), corners, ids, params);
-  const double scale = static_cast<double>(grey.cols) / small.cols;
+};
+
+/// aruco's detection on `part` (a region of the grey image) downscaled by f.
+Detected detect_small(const cv::Mat& part, int f) {
+  static const cv::Ptr<cv::aruco::DetectorParameters> params = detector_parameters();
+  cv::Mat small = part;
+  if (f > 1) cv::resize(part, small, cv::Size(part.cols / f, part.rows / f), 0, 0, cv::INTER_AREA);
+  Detected d;
+  cv::aruco::detectMarkers(small, dictionary(), d.corners, d.ids, params);
+  return d;
+}
+
+}  // namespace
+
+TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt) {
+  const Detected d = detect_small(grey, opt.detection_downscale);
+  const double scale = static_cast<double>(grey.cols) / (grey.cols / opt.detection_downscale);
   TipMarkers out;
   for (auto [m, id, name] : {std::tuple{&out.left, opt.left_marker.id, "left"},
                              std::tuple{&out.right, opt.right_marker.id, "right"}}) {
-    const auto n = std::count(ids.begin(), ids.end(), id);
+    const auto n = std::count(d.ids.begin(), d.ids.end(), id);
     if (n == 0) {
       m->reason = kTipNotFound;
       m->detail = std::string(name) + " tip marker id " + std::to_string(id) +
@@ -207,11 +227,46 @@ TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt) {
                   std::to_string(n) + " times";
       continue;
     }
-    const size_t k = std::find(ids.begin(), ids.end(), id) - ids.begin();
-    *m = refine(grey, corners[k], scale, opt);
+    const size_t k = std::find(d.ids.begin(), d.ids.end(), id) - d.ids.begin();
+    *m = refine(grey, d.corners[k], scale, opt);
     if (!m->found) m->detail = std::string(name) + " tip: " + m->detail;
   }
   return out;
+}
+
+bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
+                             const TipMarkers& previous, TipMarkers* out) {
+  const int f = opt.detection_downscale;
+  if (grey.cols % f != 0 || grey.rows % f != 0 || !previous.left.found || !previous.right.found)
+    return false;
+  const cv::Rect frame(0, 0, grey.cols, grey.rows);
+  for (auto [prev, m, id] : {std::tuple{&previous.left, &out->left, opt.left_marker.id},
+                             std::tuple{&previous.right, &out->right, opt.right_marker.id}}) {
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (const auto& q : prev->corners) {
+      x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x),
+      y1 = std::max(y1, q.y);
+    }
+    // The marker's box grown by its size on every side (motion between frames, aruco's quiet
+    // zone), aligned to the downscale factor: the region's downscaled pixels are then exactly
+    // those of the downscaled full frame.
+    const double grow = std::max(x1 - x0, y1 - y0) + 8.0 * f;
+    int rx0 = static_cast<int>(std::floor(x0 - grow)) / f * f;
+    int ry0 = static_cast<int>(std::floor(y0 - grow)) / f * f;
+    int rx1 = (static_cast<int>(std::ceil(x1 + grow)) + f - 1) / f * f;
+    int ry1 = (static_cast<int>(std::ceil(y1 + grow)) + f - 1) / f * f;
+    const cv::Rect roi = cv::Rect(rx0, ry0, rx1 - rx0, ry1 - ry0) & frame;
+    if (roi.width < 8 * f || roi.height < 8 * f) return false;
+    const Detected d = detect_small(grey(roi), f);
+    if (std::count(d.ids.begin(), d.ids.end(), id) != 1) return false;
+    const size_t k = std::find(d.ids.begin(), d.ids.end(), id) - d.ids.begin();
+    std::vector<cv::Point2f> c = d.corners[k];
+    for (auto& p : c)
+      p += cv::Point2f(static_cast<float>(roi.x / f), static_cast<float>(roi.y / f));
+    *m = refine(grey, c, static_cast<double>(f), opt);
+    if (!m->found) return false;  // the full frame's search reports it
+  }
+  return true;
 }
 
 bool find_crossing(const cv::Mat& bgr, const cv::Point2d& through, const cv::Point2d& dir,
@@ -269,8 +324,8 @@ EdgePair find_edges(const cv::Mat& bgr, const Pixel& a, const Pixel& b, double m
     return acc / std::max(1, n);
   };
   // Background just outside both tips; object colour over the middle of the span.
-  const cv::Vec3d bg = 0.5 * (mean_colour(-0.06 * len, -0.01 * len) +
-                              mean_colour(1.01 * len, 1.06 * len));
+  const cv::Vec3d bg =
+      0.5 * (mean_colour(-0.06 * len, -0.01 * len) + mean_colour(1.01 * len, 1.06 * len));
   const cv::Vec3d obj = mean_colour(0.35 * len, 0.65 * len);
   const double contrast = cv::norm(obj - bg);
   if (contrast < min_contrast) {

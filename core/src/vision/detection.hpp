@@ -1,8 +1,7 @@
 #pragma once
 // Internal: tip-marker detection and object-edge search on one view.
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "spg/vision/pipeline.hpp"
 
@@ -23,6 +22,12 @@ struct TipMarkers {
 /// Detect both tip markers in a grey 8-bit image (detection at opt.detection_downscale, corners
 /// refined at full resolution by fitting lines to the marker's outer edges).
 TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt);
+
+/// The same search in a region around each marker's `previous` corners (both found), with the
+/// same refinement: true when both markers were found there exactly once and refined. False
+/// (out unspecified) means: search the full frame.
+bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
+                             const TipMarkers& previous, TipMarkers* out);
 
 struct EdgePair {
   bool found = false;

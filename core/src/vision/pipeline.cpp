@@ -1,10 +1,13 @@
 #include "spg/vision/pipeline.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <tuple>
+#include <future>
+#include <mutex>
+#include <system_error>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "detection.hpp"
 #include "spg/core/error.hpp"
@@ -20,7 +23,8 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   return buf;
 }
 
-FrameMeasurement rejected(FrameMeasurement m, const std::string& reason, const std::string& detail) {
+FrameMeasurement rejected(FrameMeasurement m, const std::string& reason,
+                          const std::string& detail) {
   m.valid = false;
   m.reason = reason;
   m.detail = detail;
@@ -31,8 +35,8 @@ FrameMeasurement rejected(FrameMeasurement m, const std::string& reason, const s
 std::string check(const detail::Triangulated& t, const PipelineOptions& o, const std::string& what,
                   std::string* detail_out) {
   if (!(t.epipolar_px <= o.max_epipolar_error_px)) {
-    *detail_out = what + fmt(": epipolar error %.3f px > %.3f px", t.epipolar_px,
-                             o.max_epipolar_error_px);
+    *detail_out =
+        what + fmt(": epipolar error %.3f px > %.3f px", t.epipolar_px, o.max_epipolar_error_px);
     return kEpipolarError;
   }
   if (!t.in_front) {
@@ -56,8 +60,13 @@ Correspondence undistorted(const StereoCalibration& cal, const Correspondence& c
 
 }  // namespace
 
+struct StereoPipeline::Tracker {
+  std::mutex mutex;
+  detail::TipMarkers last[2];  ///< found = false: no hint
+};
+
 StereoPipeline::StereoPipeline(StereoCalibration calibration, PipelineOptions options)
-    : cal_(std::move(calibration)), opt_(options) {
+    : cal_(std::move(calibration)), opt_(options), tracker_(std::make_shared<Tracker>()) {
   validate_calibration(cal_);
   if (!(opt_.max_epipolar_error_px > 0) || !(opt_.max_reprojection_error_px > 0))
     throw InvalidArgument("PIPELINE_OPTIONS_INVALID", "thresholds must be positive");
@@ -148,9 +157,38 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
     else
       grey[i] = v;
   }
-  detail::TipMarkers found[2];
-  for (int i = 0; i < 2; ++i) {
+  detail::TipMarkers found[2], hint[2];
+  if (opt_.track_markers) {
+    std::lock_guard<std::mutex> lock(tracker_->mutex);
+    hint[0] = tracker_->last[0];
+    hint[1] = tracker_->last[1];
+  }
+  const auto detect = [&](int i) {
+    if (opt_.track_markers && detail::detect_tip_markers_near(grey[i], opt_, hint[i], &found[i]))
+      return;
     found[i] = detail::detect_tip_markers(grey[i], opt_);
+  };
+  if (opt_.track_markers) {  // camera 2 on another thread while this one searches camera 1
+    std::future<void> second;
+    try {
+      second = std::async(std::launch::async, detect, 1);
+    } catch (const std::system_error&) {  // no thread to be had: one after the other
+    }
+    detect(0);
+    if (second.valid())
+      second.get();
+    else
+      detect(1);
+    std::lock_guard<std::mutex> lock(tracker_->mutex);
+    for (int i = 0; i < 2; ++i) {
+      const bool both = found[i].left.found && found[i].right.found;
+      tracker_->last[i] = both ? found[i] : detail::TipMarkers{};
+    }
+  } else {
+    detect(0);
+    detect(1);
+  }
+  for (int i = 0; i < 2; ++i) {
     for (const detail::MarkerFound* f : {&found[i].left, &found[i].right})
       if (!f->found)
         return rejected(m, f->reason, "camera " + std::to_string(i + 1) + ": " + f->detail);
@@ -161,7 +199,8 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
         std::tuple{&found[0].right, &found[1].right, &opt_.right_marker, "right"}}) {
     cv::Vec3d X[4];
     for (int k = 0; k < 4; ++k) {
-      const Correspondence c{{f1->corners[k].x, f1->corners[k].y}, {f2->corners[k].x, f2->corners[k].y}};
+      const Correspondence c{{f1->corners[k].x, f1->corners[k].y},
+                             {f2->corners[k].x, f2->corners[k].y}};
       X[k] = detail::triangulate(cal_, F_, undistorted(cal_, c)).X;
     }
     double lo = 1e9, hi = 0;

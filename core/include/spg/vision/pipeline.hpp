@@ -4,6 +4,7 @@
 // paths give the same FrameMeasurement. A frame that fails a check is rejected with a stable reason
 // (valid = false) and the numbers in `detail`; it never carries a wrong number.
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "spg/vision/markers.hpp"
@@ -39,6 +40,10 @@ struct PipelineOptions {
   /// Each marker's four corners are triangulated: a side whose 3D length differs from
   /// TipMarker::size_mm by more than this fraction means a partly covered (or wrong) marker.
   double max_marker_size_error = 0.04;
+  /// Image path: search each camera's markers first in a region around where the previous frame
+  /// found them (then the full frame when they are not both found there); the cameras are
+  /// searched in parallel. The refinement is the same, so are the tips (bench_vision checks).
+  bool track_markers = true;
   bool find_edges = true;         ///< image path: search the object's edges between the tips
   double min_edge_contrast = 20;  ///< colour distance object vs background (grey levels)
 };
@@ -79,8 +84,10 @@ class StereoPipeline {
   const PipelineOptions& options() const { return opt_; }
 
  private:
+  struct Tracker;  ///< the previous frame's markers per camera (track_markers), thread-safe
   StereoCalibration cal_;
   PipelineOptions opt_;
+  std::shared_ptr<Tracker> tracker_;
   cv::Matx33d F_;  ///< fundamental matrix, undistorted pixels: x2^T F x1 = 0
 };
 
