@@ -4,7 +4,7 @@ add_library(spg_drivers STATIC
   driver.cpp params.cpp factory.cpp
   mock/mock_config.cpp mock/mock_physics.cpp mock/mock_driver.cpp mock/mock_devices.cpp
   mock/tubes.cpp
-  replay/replay_driver.cpp replay/replay_recording.cpp)
+  replay/replay_driver.cpp replay/replay_recording.cpp replay/image_file.cpp)
 add_library(spg::drivers ALIAS spg_drivers)
 target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,7 +13,11 @@ target_link_libraries(spg_drivers PUBLIC spg_core Threads::Threads ${OpenCV_LIBS
 if(TARGET spg_vision)
   target_link_libraries(spg_drivers PUBLIC spg_vision)
 endif()
-if(TARGET opencv_imgcodecs)
-  target_link_libraries(spg_drivers PRIVATE opencv_imgcodecs)  # replay of image folders
-endif()
+# The replay of image folders loads libopencv_imgcodecs on its first read (replay/image_file.cpp):
+# linked, it would be loaded (with GDAL, GDCM, HEIF, ...) by every start of spgd.
+target_compile_definitions(spg_drivers PRIVATE
+  SPG_IMGCODECS_SONAME="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")
+target_include_directories(spg_drivers PRIVATE
+  $<TARGET_PROPERTY:opencv_imgcodecs,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(spg_drivers PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(spg_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,10 +2,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <regex>
 
 #include "file_util.hpp"
+#include "image_file.hpp"
 #include "spg/core/error.hpp"
 #include "spg/drivers/replay.hpp"
 #include "spg/vision/calibration.hpp"
@@ -190,9 +190,10 @@ Result<Frame> ReplayDriver::do_capture() {
     frame.observation = step.observation;
     return Result<Frame>::success(std::move(frame));
   }
-  cv::Mat a = cv::imread(step.cam1_path, cv::IMREAD_COLOR);
+  std::string error;
+  cv::Mat a = detail::read_colour_image(step.cam1_path, &error);
   if (a.empty()) {
-    return Result<Frame>::failure(fail("RECORDING_UNREADABLE", "cannot read " + step.cam1_path));
+    return Result<Frame>::failure(fail("RECORDING_UNREADABLE", error));
   }
   vision::StereoImages images;
   if (step.cam2_path.empty()) {
@@ -201,9 +202,9 @@ Result<Frame> ReplayDriver::do_capture() {
     images.cam2 = a(cv::Rect(half, 0, half, a.rows)).clone();
   } else {
     images.cam1 = a;
-    images.cam2 = cv::imread(step.cam2_path, cv::IMREAD_COLOR);
+    images.cam2 = detail::read_colour_image(step.cam2_path, &error);
     if (images.cam2.empty()) {
-      return Result<Frame>::failure(fail("RECORDING_UNREADABLE", "cannot read " + step.cam2_path));
+      return Result<Frame>::failure(fail("RECORDING_UNREADABLE", error));
     }
   }
   frame.images = std::move(images);
