@@ -7,7 +7,7 @@ set(SPG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_subdirectory(support)
 # A missing folder is a configure error, never a silently smaller suite.
 foreach(area architecture core vision drivers procedures domain server clients integration dds interop
-             load fuzz fuzz_requests hardware)
+             load bench fuzz fuzz_requests hardware)
   add_subdirectory(${area})
 endforeach()
 

@@ -5,15 +5,21 @@ add_library(spg_drivers STATIC
   driver.cpp params.cpp factory.cpp
   mock/mock_config.cpp mock/mock_physics.cpp mock/mock_driver.cpp mock/mock_devices.cpp
   mock/tubes.cpp
-  replay/replay_driver.cpp replay/replay_recording.cpp
+  replay/replay_driver.cpp replay/replay_recording.cpp replay/image_file.cpp
   hardware/modbus_link.cpp hardware/modbus_values.cpp hardware/modbus_config.cpp
   hardware/modbus_regulator.cpp hardware/modbus_rig.cpp hardware/hardware_driver.cpp
   hardware/hardware_factory.cpp hardware/camera_factory.cpp)
 add_library(spg::drivers ALIAS spg_drivers)
 target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# Frames carry cv::Mat (spg_vision's types, opencv_core); replay reads image folders (imgcodecs);
-# the hardware driver's regulator and rig speak Modbus (libmodbus).
+# Frames carry cv::Mat (spg_vision's types, opencv_core); the hardware driver's regulator and rig
+# speak Modbus (libmodbus).
 target_link_libraries(spg_drivers PUBLIC spg_core spg_vision Threads::Threads
-  PRIVATE spg_warnings spg::sim opencv_imgcodecs PkgConfig::MODBUS)
+  PRIVATE spg_warnings spg::sim PkgConfig::MODBUS ${CMAKE_DL_LIBS})
+# The replay of image folders loads libopencv_imgcodecs on its first read (replay/image_file.cpp):
+# linked, it would be loaded (with GDAL, GDCM, HEIF, ...) by every start of spgd.
+target_compile_definitions(spg_drivers PRIVATE
+  SPG_IMGCODECS_SONAME="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")
+target_include_directories(spg_drivers PRIVATE
+  $<TARGET_PROPERTY:opencv_imgcodecs,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(spg_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -60,6 +60,10 @@ class Controller {
 
   // Reads (never wait for a motion).
   GripperStatus state() const;
+  /// What the telemetry's state sample needs (kind, operation, pressures, steps, driver state,
+  /// the driver's fault text): no storage, no mock truth, so no lock the RPC path's storage or
+  /// the operation log holds; cheap at 1 kHz. The other fields are left empty.
+  GripperStatus brief_state() const;
   DaemonInfo info() const;
   StoredModel get_model(const std::string& id) const;  ///< empty id: the active model
   Page<StoredModel> list_models(const PageRequest& page) const;
@@ -84,7 +88,12 @@ class Controller {
  private:
   struct Op;
   template <typename Body>
-  auto logged(const std::string& name, const CallContext& ctx, Body&& body);
+  auto logged(const std::string& name, const CallContext& ctx, Body&& body) {
+    return logged(name, ctx, false, std::forward<Body>(body));
+  }
+  /// record_at_end: an operation that stores nothing (oplog.hpp).
+  template <typename Body>
+  auto logged(const std::string& name, const CallContext& ctx, bool record_at_end, Body&& body);
 
   StiffnessProfile run_sensing(const SenseCommand& command, const CallContext& ctx, const Op& op,
                                const GripperModel& model);
