@@ -22,9 +22,11 @@ void print_grasp(std::ostream& out, const v1::GraspResponse& r) {
   Fields f;
   f.add("profile", r.profile_id());
   f.add("outcome", outcome_text(r.outcome()));
-  f.add("plan", num(r.plan().pressure_kpa(), 2) + " kPa -> deformation " +
-                    num(r.plan().predicted_deformation_mm()) + " mm, force " +
-                    num(r.plan().predicted_force_n()) + " N");
+  f.add("plan",
+        num(r.plan().pressure_kpa(), 2) + " kPa -> deformation " +
+            num(r.plan().predicted_deformation_mm()) + " mm, force " +
+            num(r.plan().predicted_force_n()) + " N" +
+            (r.plan().extrapolated() ? " (extrapolated beyond the calibrated deflection)" : ""));
   f.add("applied_pressure_kpa", num(r.applied_pressure_kpa(), 2));
   f.add("measured_deflection_mm", num(r.measured_deflection_mm()));
   f.add("measured_deformation_mm", num(r.measured_deformation_mm()));
@@ -34,9 +36,8 @@ void print_grasp(std::ostream& out, const v1::GraspResponse& r) {
   Table t({"iteration", "pressure_kpa", "deflection_mm", "deformation_mm", "force_n", "error"});
   int i = 0;
   for (const auto& it : r.iterations()) {
-    t.add({std::to_string(++i), num(it.applied_pressure_kpa(), 2),
-           num(it.measured_deflection_mm()), num(it.measured_deformation_mm()),
-           num(it.measured_force_n()), num(it.error(), 4)});
+    t.add({std::to_string(++i), num(it.applied_pressure_kpa(), 2), num(it.measured_deflection_mm()),
+           num(it.measured_deformation_mm()), num(it.measured_force_n()), num(it.error(), 4)});
   }
   t.print(out);
 }
@@ -47,8 +48,8 @@ void add_grasp_commands(CLI::App& app, Context& ctx) {
   auto a = std::make_shared<GraspArgs>();
   auto* grasp = app.add_subcommand("grasp", "grasp the object to a target on a stored profile");
   auto* force = grasp->add_option("--force", a->force_n, "target force, N");
-  auto* deformation = grasp->add_option("--deformation", a->deformation_mm,
-                                        "target deformation of the object, mm");
+  auto* deformation =
+      grasp->add_option("--deformation", a->deformation_mm, "target deformation of the object, mm");
   auto* pressure = grasp->add_option("--pressure", a->pressure_kpa, "raw pressure, kPa");
   force->excludes(deformation)->excludes(pressure);
   deformation->excludes(pressure);

@@ -33,7 +33,9 @@ SpaModel make_default() {
       {100, -0.035112369337979, 2.1961080139372817, 0.00304657888862895, 0.014159219158280426,
        0.022259183023201286, 41, 4},
   };
-  return SpaModel(lines, "SRT M3064 (study Table 4)");
+  SpaModel model(lines, "SRT M3064 (study Table 4)");
+  model.set_calibrated_deflection_mm(8.0);  // Table 4 imposed 0..8 mm
+  return model;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "spg/core/error.hpp"
 #include "text_util.hpp"
@@ -88,7 +89,22 @@ void check_target(double v, const char* what) {
 
 }  // namespace
 
-GraspPlanner::GraspPlanner(const StiffnessProfile& profile) {
+PlanLimits plan_limits(const SpaModel& model) {
+  PlanLimits l;
+  l.min_pressure_kpa = model.min_pressure_kpa();
+  l.max_pressure_kpa = model.max_pressure_kpa();
+  l.calibrated_deflection_mm = model.calibrated_deflection_mm();
+  return l;
+}
+
+GraspPlanner::GraspPlanner(const StiffnessProfile& profile, const PlanLimits& limits)
+    : limits_(limits), gap_mm_(profile.gap_mm) {
+  if (!(limits.min_pressure_kpa >= 0.0) || !(limits.max_pressure_kpa > limits.min_pressure_kpa) ||
+      !(limits.calibrated_deflection_mm > 0.0)) {
+    throw InvalidArgument("INVALID_LIMITS",
+                          "plan limits need 0 <= min < max pressure and a "
+                          "positive calibrated deflection");
+  }
   std::vector<GraspPrediction> pts;
   for (const auto& s : profile.steps) {
     if (!s.accepted) {
@@ -138,6 +154,12 @@ double GraspPlanner::min_pressure_kpa() const { return p_.front(); }
 double GraspPlanner::max_pressure_kpa() const { return p_.back(); }
 double GraspPlanner::max_force_n() const { return f_.back(); }
 double GraspPlanner::max_deformation_mm() const { return d_.back(); }
+double GraspPlanner::plannable_min_pressure_kpa() const {
+  return std::min(std::max(p_.front(), limits_.min_pressure_kpa), p_.back());
+}
+double GraspPlanner::plannable_max_pressure_kpa() const {
+  return std::max(std::min(p_.back(), limits_.max_pressure_kpa), plannable_min_pressure_kpa());
+}
 
 std::vector<GraspPrediction> GraspPlanner::knots() const {
   std::vector<GraspPrediction> out;
@@ -161,7 +183,32 @@ GraspPrediction GraspPlanner::predict(double pressure_kpa) const {
   g.pressure_kpa = pressure_kpa;
   g.deformation_mm = hermite(p_, d_, md_, pressure_kpa);
   g.force_n = hermite(p_, f_, mf_, pressure_kpa);
+  if (std::isfinite(gap_mm_)) {
+    g.deflection_mm = gap_mm_ + g.deformation_mm;
+    g.extrapolated = g.deflection_mm > limits_.calibrated_deflection_mm;
+  }
   return g;
+}
+
+GraspPrediction GraspPlanner::checked(double pressure_kpa, double target, const char* what,
+                                      const char* unit) const {
+  const double lo_p = plannable_min_pressure_kpa(), hi_p = plannable_max_pressure_kpa();
+  if (pressure_kpa >= lo_p && pressure_kpa <= hi_p) {
+    return predict(pressure_kpa);
+  }
+  // Outside the model's pressures the plan could not be executed: refuse it now, with the
+  // targets that can be planned (docs/planning.md, "Model range").
+  const bool force = std::string(unit) == "N";
+  const GraspPrediction lo = predict(lo_p), hi = predict(hi_p);
+  const double lo_v = force ? lo.force_n : lo.deformation_mm;
+  const double hi_v = force ? hi.force_n : hi.deformation_mm;
+  const bool below = pressure_kpa < lo_p;
+  throw OutOfRange(below ? "TARGET_BELOW_MODEL_RANGE" : "TARGET_ABOVE_MODEL_RANGE",
+                   std::string(what) + " " + num(target) + " " + unit + " needs " +
+                       num(pressure_kpa) + " kPa, " + (below ? "below" : "above") +
+                       " the SPA model's calibrated " + num(lo_p) + ".." + num(hi_p) +
+                       " kPa; plannable " + num(lo_v) + ".." + num(hi_v) + " " + unit,
+                   lo_v, hi_v);
 }
 
 GraspPrediction GraspPlanner::for_force(double force_n) const {
@@ -172,7 +219,7 @@ GraspPrediction GraspPlanner::for_force(double force_n) const {
                          num(f_.front()) + ".." + num(f_.back()) + " N",
                      f_.front(), f_.back());
   }
-  return predict(invert(p_, f_, mf_, force_n));
+  return checked(invert(p_, f_, mf_, force_n), force_n, "force", "N");
 }
 
 GraspPrediction GraspPlanner::for_deformation(double deformation_mm) const {
@@ -183,7 +230,15 @@ GraspPrediction GraspPlanner::for_deformation(double deformation_mm) const {
                          "reachable " + num(d_.front()) + ".." + num(d_.back()) + " mm",
                      d_.front(), d_.back());
   }
-  return predict(invert(p_, d_, md_, deformation_mm));
+  return checked(invert(p_, d_, md_, deformation_mm), deformation_mm, "deformation", "mm");
+}
+
+double GraspPlanner::inverse_force_kpa(double force_n) const {
+  return invert(p_, f_, mf_, std::clamp(force_n, f_.front(), f_.back()));
+}
+
+double GraspPlanner::inverse_deformation_kpa(double deformation_mm) const {
+  return invert(p_, d_, md_, std::clamp(deformation_mm, d_.front(), d_.back()));
 }
 
 ClosedLoopStep closed_loop_step(TargetKind kind, double target, double applied_pressure_kpa,
@@ -208,9 +263,11 @@ ClosedLoopStep closed_loop_step(TargetKind kind, double target, double applied_p
   const GraspPrediction plan = force ? planner.for_force(target) : planner.for_deformation(target);
   ClosedLoopStep out;
   if (measured_deflection_mm > gap_mm) {
-    out.measured_force_n = model.force_n(measured_deflection_mm, applied_pressure_kpa);
+    // Beyond 10 mm the line is extrapolated rather than the loop aborted; the step says so.
+    out.measured_force_n = model.extrapolated_force_n(measured_deflection_mm, applied_pressure_kpa);
     out.measured_deformation_mm = measured_deflection_mm - gap_mm;
   }
+  out.extrapolated = model.extrapolates(measured_deflection_mm);
   const double measured = force ? out.measured_force_n : out.measured_deformation_mm;
   out.error = target - measured;
   out.converged = std::fabs(out.error) <= (force ? options.tolerance_n : options.tolerance_mm);
@@ -240,10 +297,8 @@ ClosedLoopStep closed_loop_step(TargetKind kind, double target, double applied_p
     }
   }
   if (!have) {
-    const double reach = force ? planner.max_force_n() : planner.max_deformation_mm();
-    const double m_clamped = std::clamp(measured, 0.0, reach);
-    const double p_meas = force ? planner.for_force(m_clamped).pressure_kpa
-                                : planner.for_deformation(m_clamped).pressure_kpa;
+    const double p_meas =
+        force ? planner.inverse_force_kpa(measured) : planner.inverse_deformation_kpa(measured);
     step = plan.pressure_kpa - p_meas;
   }
   if (step == 0.0) {
@@ -251,8 +306,9 @@ ClosedLoopStep closed_loop_step(TargetKind kind, double target, double applied_p
     step = out.error > 0 ? options.max_step_kpa : -options.max_step_kpa;
   }
   step = std::clamp(step, -options.max_step_kpa, options.max_step_kpa);
-  out.next_pressure_kpa = std::clamp(applied_pressure_kpa + step, planner.min_pressure_kpa(),
-                                     planner.max_pressure_kpa());
+  out.next_pressure_kpa =
+      std::clamp(applied_pressure_kpa + step, planner.plannable_min_pressure_kpa(),
+                 planner.plannable_max_pressure_kpa());
   return out;
 }
 

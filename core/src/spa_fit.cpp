@@ -154,9 +154,9 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
     throw InvalidArgument("EMPTY_TABLE", "the calibration table is empty");
   }
   if (points.size() > kMaxCalibrationPoints) {
-    throw InvalidArgument("TOO_LARGE",
-                          "the calibration table has " + std::to_string(points.size()) +
-                              " points; at most " + std::to_string(kMaxCalibrationPoints));
+    throw InvalidArgument("TOO_LARGE", "the calibration table has " +
+                                           std::to_string(points.size()) + " points; at most " +
+                                           std::to_string(kMaxCalibrationPoints));
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
@@ -220,6 +220,13 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
     lines.push_back(fit_pressure(pressure, std::move(group), options, result.rejected, outliers));
   }
   result.model = SpaModel(std::move(lines));
+  // The calibrated deflection range: the largest deflection at which the finger pressed on the
+  // load cell (docs/model.md, "Calibrated range").
+  double reach = 0.0;
+  for (const auto& p : sorted) {
+    if (p.force_n > 0.0) reach = std::max(reach, p.deflection_mm);
+  }
+  if (reach > 0.0) result.model.set_calibrated_deflection_mm(reach);
   return result;
 }
 

@@ -54,6 +54,7 @@ std::string clean_name(std::string name) {
 
 constexpr std::size_t kMaxModelLines = 1000;  // limits of the text: docs/model.md
 const char* kMagic = "# spg-spa-model v1";
+const char* kCalibratedKey = "calibrated_deflection_mm:";
 const char* kHeader =
     "pressure_kpa,slope_n_per_mm,intercept_n,slope_ci95_n_per_mm,intercept_ci95_n,rmse_n,"
     "points_used,mean_deflection_mm";
@@ -142,6 +143,24 @@ double SpaModel::force_n(double deflection_mm, double pressure_kpa) const {
   return l.slope_n_per_mm * deflection_mm + l.intercept_n;
 }
 
+double SpaModel::extrapolated_force_n(double deflection_mm, double pressure_kpa) const {
+  require_finite(deflection_mm, "deflection_mm");
+  if (deflection_mm < 0.0) {
+    throw InvalidArgument("NEGATIVE_DEFLECTION",
+                          "deflection " + num(deflection_mm) + " mm is negative");
+  }
+  const SpaLine l = line_at(pressure_kpa);
+  return l.slope_n_per_mm * deflection_mm + l.intercept_n;
+}
+
+void SpaModel::set_calibrated_deflection_mm(double value) {
+  if (!std::isfinite(value) || !(value > 0.0) || value > kMaxDeflectionMm) {
+    throw InvalidArgument("INVALID_CALIBRATED_RANGE",
+                          "calibrated deflection " + num(value) + " mm must be in (0, 10] mm");
+  }
+  calibrated_deflection_mm_ = value;
+}
+
 double SpaModel::force_ci95_n(double deflection_mm, double pressure_kpa) const {
   check_deflection(deflection_mm);
   const SpaLine l = line_at(pressure_kpa);
@@ -213,8 +232,11 @@ double SpaModel::free_deflection_mm(double pressure_kpa) const {
 std::string SpaModel::to_text() const {
   std::ostringstream out;
   out << kMagic << "\n"
-      << "name: " << clean_name(name_) << "\n"
-      << kHeader << "\n";
+      << "name: " << clean_name(name_) << "\n";
+  if (calibrated_deflection_mm_ < kMaxDeflectionMm) {
+    out << kCalibratedKey << ' ' << detail::format_number(calibrated_deflection_mm_) << "\n";
+  }
+  out << kHeader << "\n";
   for (const auto& l : lines_) {
     out << detail::format_number(l.pressure_kpa) << ',' << detail::format_number(l.slope_n_per_mm)
         << ',' << detail::format_number(l.intercept_n) << ','
@@ -241,6 +263,17 @@ SpaModel SpaModel::from_text(const std::string& text) {
   std::string name;
   if (i < lines.size() && lines[i].text.rfind("name:", 0) == 0) {
     name = clean_name(lines[i].text.substr(5));
+    ++i;
+  }
+  double calibrated = kMaxDeflectionMm;
+  const std::string key = kCalibratedKey;
+  if (i < lines.size() && lines[i].text.rfind(key, 0) == 0) {
+    calibrated = detail::parse_number(clean_name(lines[i].text.substr(key.size())), lines[i].number,
+                                      "calibrated_deflection_mm");
+    if (!(calibrated > 0.0) || calibrated > kMaxDeflectionMm) {
+      throw InvalidArgument("BAD_MODEL_TEXT", "line " + std::to_string(lines[i].number) +
+                                                  ": calibrated_deflection_mm must be in (0, 10]");
+    }
     ++i;
   }
   if (i >= lines.size() || lines[i].text != kHeader) {
@@ -287,7 +320,9 @@ SpaModel SpaModel::from_text(const std::string& text) {
     out.push_back(l);
   }
   try {
-    return SpaModel(std::move(out), std::move(name));
+    SpaModel model(std::move(out), std::move(name));
+    model.calibrated_deflection_mm_ = calibrated;
+    return model;
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(e.reason(), std::string("model text: ") + e.what());
   }

@@ -31,7 +31,7 @@ vision::FrameMeasurement capture_valid(Motion& motion, const vision::StereoPipel
 
 double model_force(const SpaModel& model, double deflection_mm, double pressure_kpa) {
   try {
-    return model.force_n(deflection_mm, pressure_kpa);
+    return model.extrapolated_force_n(deflection_mm, pressure_kpa);
   } catch (const Error&) {
     return kNaN;
   }
@@ -64,6 +64,7 @@ class Gauge {
     // Below the gap the tips do not touch (an unknown gap counts as no contact, as in sensing).
     m.force_n =
         m.deflection_mm >= plan_.gap_mm ? model_force(model_, m.deflection_mm, applied_kpa) : 0.0;
+    m.extrapolated = model_.extrapolates(m.deflection_mm);
     return m;
   }
 
@@ -86,7 +87,8 @@ GraspOutcome close_loop(Motion& motion, const GraspLoopPlan& plan, const LoopTar
         closed_loop_step(target.kind, target.value, out.applied_pressure_kpa,
                          out.last.deflection_mm, plan.gap_mm, model, planner, target.options);
     out.iterations.push_back({out.applied_pressure_kpa, out.last.deflection_mm,
-                              step.measured_deformation_mm, step.measured_force_n, step.error});
+                              step.measured_deformation_mm, step.measured_force_n, step.error,
+                              step.extrapolated});
     if (step.converged) return GraspOutcome::kConverged;
     if (i + 1 >= target.max_iterations) break;
     out.applied_pressure_kpa =

@@ -1,6 +1,7 @@
 // The embedded default model must equal a fresh fit of the study's Table 4.
 #include <gtest/gtest.h>
 
+#include "spg/core/error.hpp"
 #include "spg/core/spa_model.hpp"
 #include "test_data.hpp"
 
@@ -30,6 +31,17 @@ TEST(DefaultModel, EqualsAFreshFitOfTable4) {
   EXPECT_EQ(d.min_pressure_kpa(), 10.0);
   EXPECT_EQ(d.max_pressure_kpa(), 100.0);
   EXPECT_NEAR(d.force_n(0.0, 100.0), 2.196, 0.002);
+  // Table 4 imposed deflections 0..8 mm: beyond 8 mm the lines are extrapolated.
+  EXPECT_EQ(d.calibrated_deflection_mm(), 8.0);
+  EXPECT_EQ(fresh.calibrated_deflection_mm(), d.calibrated_deflection_mm());
+  EXPECT_FALSE(d.extrapolates(8.0));
+  EXPECT_TRUE(d.extrapolates(8.01));
+  // The range survives the text format; a model without it trusts 0..10 mm.
+  EXPECT_EQ(SpaModel::from_text(d.to_text()).calibrated_deflection_mm(), 8.0);
+  EXPECT_EQ(SpaModel(d.lines()).calibrated_deflection_mm(), SpaModel::kMaxDeflectionMm);
+  // Beyond 10 mm the line is only evaluated on request, as an extrapolation.
+  EXPECT_THROW(d.force_n(10.03, 100.0), OutOfRange);
+  EXPECT_NEAR(d.extrapolated_force_n(10.03, 100.0), 2.1961 - 0.035112 * 10.03, 1e-4);
 }
 
 }  // namespace spg

@@ -193,3 +193,61 @@ TEST(Planner, ClosedLoopStepIsBoundedAndValidated) {
 }
 
 }  // namespace spg
+
+namespace spg {
+
+// Issue 11, section 3: with the model's limits the planner refuses, at planning time, a target
+// whose pressure the model cannot evaluate, and names what can be planned.
+TEST(Planner, StaysInsideTheModelsPressureRange) {
+  const SpaModel& m = default_srt_m3064_model();
+  // A stiff spring: at 10 kPa it is already deformed, so small targets need less than 10 kPa.
+  const StiffnessProfile prof = sensed_linear(m, 0.5, 1.4);
+  const GraspPlanner open(prof);
+  const GraspPlanner limited(prof, plan_limits(m));
+  const GraspPrediction at10 = limited.predict(10.0);
+  ASSERT_GT(at10.deformation_mm, 0.05);
+  const double small = 0.5 * at10.deformation_mm;
+  EXPECT_LT(open.for_deformation(small).pressure_kpa, 10.0);  // without limits: below the model
+  try {
+    limited.for_deformation(small);
+    ADD_FAILURE() << "planned below the model's range";
+  } catch (const OutOfRange& e) {
+    EXPECT_EQ(e.reason(), "TARGET_BELOW_MODEL_RANGE");
+    EXPECT_DOUBLE_EQ(e.lo(), at10.deformation_mm);
+    EXPECT_DOUBLE_EQ(e.hi(), limited.max_deformation_mm());
+  }
+  EXPECT_THROW(limited.for_force(0.5 * at10.force_n), OutOfRange);
+  // At and above the lowest plannable value the plan is the unlimited one.
+  EXPECT_NEAR(limited.for_deformation(at10.deformation_mm).pressure_kpa, 10.0, 1e-6);
+  const double mid = 0.5 * (at10.force_n + limited.max_force_n());
+  EXPECT_DOUBLE_EQ(limited.for_force(mid).pressure_kpa, open.for_force(mid).pressure_kpa);
+  EXPECT_EQ(limited.plannable_min_pressure_kpa(), 10.0);
+  EXPECT_EQ(open.plannable_min_pressure_kpa(), 0.0);
+  // The closed loop never asks for a pressure the model cannot evaluate: from no contact at
+  // 10 kPa toward a target just above the 10 kPa value, the next pressure stays >= 10 kPa.
+  for (double measured : {0.0, 1.4 + 0.5 * at10.deformation_mm, 1.4 + 2.0 * at10.deformation_mm}) {
+    const ClosedLoopStep s = closed_loop_step(TargetKind::kDeformation, at10.deformation_mm * 1.1,
+                                              10.0, measured, 1.4, m, limited);
+    EXPECT_GE(s.next_pressure_kpa, 10.0) << measured;
+  }
+}
+
+TEST(Planner, FlagsDeflectionBeyondTheCalibratedRange) {
+  const SpaModel& m = default_srt_m3064_model();              // calibrated 0..8 mm
+  const StiffnessProfile prof = sensed_linear(m, 0.25, 1.4);  // soft: 8.9 mm at 100 kPa
+  const GraspPlanner g(prof, plan_limits(m));
+  for (int i = 0; i <= 20; ++i) {
+    const GraspPrediction p = g.predict(10.0 + 4.5 * i);
+    EXPECT_NEAR(p.deflection_mm, 1.4 + p.deformation_mm, 1e-12);
+    EXPECT_EQ(p.extrapolated, p.deflection_mm > 8.0) << p.pressure_kpa;
+  }
+  EXPECT_TRUE(g.predict(100.0).extrapolated);
+  // A measured deflection beyond 10 mm is extrapolated in the step, not an abort.
+  const ClosedLoopStep s = closed_loop_step(TargetKind::kForce, 0.3, 100.0, 10.2, 1.4, m, g);
+  EXPECT_TRUE(s.extrapolated);
+  EXPECT_NEAR(s.measured_force_n,
+              m.line_at(100.0).intercept_n + m.line_at(100.0).slope_n_per_mm * 10.2, 1e-12);
+  EXPECT_FALSE(closed_loop_step(TargetKind::kForce, 0.3, 50.0, 5.0, 1.4, m, g).extrapolated);
+}
+
+}  // namespace spg

@@ -228,6 +228,7 @@ v1::GraspResponse to_response(const domain::GraspResult& g) {
     it->set_measured_deformation_mm(i.measured_deformation_mm);
     it->set_measured_force_n(i.measured_force_n);
     it->set_error(i.error);
+    it->set_extrapolated(i.extrapolated);
   }
   r.set_profile_id(g.profile_id);
   r.set_operation_id(g.operation_id);

@@ -68,8 +68,11 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
       stored = storage_.get_profile(command.profile_id);
     else if (!target.raw || storage_.latest_profile_id())
       stored = storage_.latest_profile();
+    // The plan stays inside the pressures the active model (the closed loop's) can evaluate, so
+    // that every plan can be executed (docs/planning.md, "Model range").
+    const SpaModel spa = storage_.active_model().model;
     std::optional<GraspPlanner> planner;
-    if (stored) planner.emplace(stored->profile);
+    if (stored) planner.emplace(stored->profile, plan_limits(spa));
 
     GraspResult result;
     result.plan = plan_for(target, planner ? &*planner : nullptr);
@@ -81,8 +84,6 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
     }
     if (command.closed_loop && !pipeline_)
       throw FailedPrecondition("NO_CAMERA", "closed loop needs the stereo camera");
-    const SpaModel spa = storage_.active_model().model;
-
     procedures::GraspLoopPlan loop;
     loop.pressure_kpa = result.plan.pressure_kpa;
     loop.min_pressure_kpa = lo;

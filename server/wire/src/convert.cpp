@@ -28,6 +28,8 @@ v1::SpaModel to_proto(const SpaModel& m) {
   v1::SpaModel p;
   p.set_name(m.name());
   for (const auto& l : m.lines()) *p.add_lines() = to_proto(l);
+  if (m.calibrated_deflection_mm() < SpaModel::kMaxDeflectionMm)
+    p.set_calibrated_deflection_mm(m.calibrated_deflection_mm());
   return p;
 }
 
@@ -44,7 +46,10 @@ SpaModel from_proto(const v1::SpaModel& p) {
     s.points_used = l.points_used();
     lines.push_back(s);
   }
-  return SpaModel(std::move(lines), p.name());
+  SpaModel m(std::move(lines), p.name());
+  if (p.calibrated_deflection_mm() > 0.0)
+    m.set_calibrated_deflection_mm(p.calibrated_deflection_mm());
+  return m;
 }
 
 namespace {
@@ -179,6 +184,8 @@ v1::GraspPlan to_proto(const GraspPrediction& g) {
   p.set_pressure_kpa(g.pressure_kpa);
   p.set_predicted_deformation_mm(g.deformation_mm);
   p.set_predicted_force_n(g.force_n);
+  p.set_predicted_deflection_mm(g.deflection_mm);
+  p.set_extrapolated(g.extrapolated);
   return p;
 }
 

@@ -68,6 +68,16 @@ class SpaModel {
   double min_pressure_kpa() const;
   double max_pressure_kpa() const;
   static constexpr double kMaxDeflectionMm = 10.0;
+  /// Largest deflection the calibration measured (the fit sets it from the points used; a model
+  /// without it takes kMaxDeflectionMm). Beyond it, up to kMaxDeflectionMm, an evaluation is an
+  /// extrapolation of the lines (docs/model.md, "Calibrated range").
+  double calibrated_deflection_mm() const noexcept { return calibrated_deflection_mm_; }
+  /// Throws InvalidArgument ("NON_FINITE") unless 0 < value <= kMaxDeflectionMm.
+  void set_calibrated_deflection_mm(double value);
+  /// True beyond the calibrated deflection range (an extrapolation of the lines).
+  bool extrapolates(double deflection_mm) const noexcept {
+    return deflection_mm > calibrated_deflection_mm_;
+  }
 
   /// Line (a, b and bounds) at any pressure in range, interpolated between calibrated pressures.
   /// Throws OutOfRange ("PRESSURE_OUT_OF_RANGE") outside [min, max] pressure.
@@ -75,6 +85,9 @@ class SpaModel {
   /// Tip force at (deflection, pressure). Throws OutOfRange ("DEFLECTION_OUT_OF_RANGE" outside
   /// 0..10 mm, "PRESSURE_OUT_OF_RANGE"), InvalidArgument on NaN.
   double force_n(double deflection_mm, double pressure_kpa) const;
+  /// The line at this pressure evaluated at any finite deflection >= 0, also beyond 10 mm (an
+  /// extrapolation: callers flag it). Throws as line_at, InvalidArgument on NaN or d < 0.
+  double extrapolated_force_n(double deflection_mm, double pressure_kpa) const;
   /// Half width of the 95 % band of the force at (deflection, pressure), from the line's bounds.
   double force_ci95_n(double deflection_mm, double pressure_kpa) const;
   /// Deflection at which the tip force equals force_n at this pressure (0..10 mm or OutOfRange).
@@ -91,6 +104,7 @@ class SpaModel {
  private:
   std::vector<SpaLine> lines_;
   std::string name_;
+  double calibrated_deflection_mm_ = kMaxDeflectionMm;
 };
 
 /// Left and right actuator models (identical for a symmetric gripper).

@@ -46,6 +46,7 @@ struct TipReading {
   double left_mm = drivers::kNaN;
   double right_mm = drivers::kNaN;
   double force_n = drivers::kNaN;  ///< model force (0 without contact, NaN: unknown)
+  bool extrapolated = false;       ///< deflection beyond the model's calibrated range
 };
 
 struct GraspIteration {
@@ -53,7 +54,8 @@ struct GraspIteration {
   double measured_deflection_mm = 0.0;
   double measured_deformation_mm = 0.0;
   double measured_force_n = 0.0;
-  double error = 0.0;  ///< target - measured, in the target's unit
+  double error = 0.0;         ///< target - measured, in the target's unit
+  bool extrapolated = false;  ///< the deflection lay beyond the model's calibrated range
 };
 
 struct GraspExecution {
