@@ -11,6 +11,10 @@ endforeach()
 set(SPG_COMPRESSION_FILE ${PROJECT_SOURCE_DIR}/tests/data/compression_tests.csv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPG_COMPRESSION_FILE})
 file(READ ${SPG_COMPRESSION_FILE} SPG_COMPRESSION_CSV)
+# The raw SPA calibration (Table 4): the mock's finger truth is a surface fitted to it.
+set(SPG_CALIBRATION_FILE ${PROJECT_SOURCE_DIR}/tests/data/spa_calibration_srt_m3064.csv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPG_CALIBRATION_FILE})
+file(READ ${SPG_CALIBRATION_FILE} SPG_CALIBRATION_CSV)
 configure_file(src/study_tables.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp @ONLY)
 add_library(spg_core ${_srcs} ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp
   include/spg/core/error.hpp)

@@ -3,7 +3,7 @@
 add_library(spg_drivers STATIC
   driver.cpp params.cpp factory.cpp
   mock/mock_config.cpp mock/mock_physics.cpp mock/mock_driver.cpp mock/mock_devices.cpp
-  mock/tubes.cpp
+  mock/tubes.cpp mock/finger_surface.cpp mock/compression_test.cpp
   replay/replay_driver.cpp replay/replay_recording.cpp)
 add_library(spg::drivers ALIAS spg_drivers)
 target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include

@@ -17,6 +17,7 @@ std::unique_ptr<MockDriver> configured(MockConfig c) {
 
 TEST(MockPhysics, LinearSpringAgainstLinearSpaSolvedByHand) {
   MockConfig c;
+  c.finger_truth = "lines";  // checked against the hand solution for linear fingers
   c.object = MockObject::kSpring;
   c.spring_stiffness_n_per_mm = 0.4;
   c.gap_mm = 1.5;
@@ -43,6 +44,7 @@ TEST(MockPhysics, LinearSpringAgainstLinearSpaSolvedByHand) {
 
 TEST(MockPhysics, FreeTipStopsWhereTheSpaForceIsZeroOrAtTheMidline) {
   MockConfig c;
+  c.finger_truth = "lines";  // checked against the hand solution for linear fingers
   c.object = MockObject::kSpring;
   c.gap_mm = 8.0;  // wider than the free deflection at 10 kPa
   c.object_width_mm = 10.0;
@@ -59,6 +61,7 @@ TEST(MockPhysics, FreeTipStopsWhereTheSpaForceIsZeroOrAtTheMidline) {
   EXPECT_DOUBLE_EQ(t.force_n, 0.0);
   // No object, 100 kPa: the line reaches zero far beyond the midline; the tip stops there.
   MockConfig n;
+  n.finger_truth = "lines";  // checked against the hand solution for linear fingers
   n.object = MockObject::kNone;
   n.rest_tip_distance_mm = 24.0;
   auto ep = configured(n);
@@ -72,6 +75,7 @@ TEST(MockPhysics, FreeTipStopsWhereTheSpaForceIsZeroOrAtTheMidline) {
 
 TEST(MockPhysics, TubeForceEqualsSpaForceAtEquilibrium) {
   MockConfig c;
+  c.finger_truth = "lines";  // checked against the hand solution for linear fingers
   c.object = MockObject::kMedium;
   auto dp = configured(c);
   MockDriver& d = *dp;
@@ -86,6 +90,7 @@ TEST(MockPhysics, TubeForceEqualsSpaForceAtEquilibrium) {
 
 TEST(MockPhysics, PerSideScaleMakesAnAsymmetricGripper) {
   MockConfig c;
+  c.finger_truth = "lines";  // checked against the hand solution for linear fingers
   c.object = MockObject::kSpring;
   c.left_force_scale = 1.2;
   auto dp = configured(c);
@@ -120,6 +125,7 @@ TEST(MockPhysics, GroundTruthGeometry) {
 
 TEST(MockRig, LoadCellReadsTheSpaLineAndZeroBeyondReach) {
   MockConfig c;
+  c.finger_truth = "lines";  // checked against the hand solution for linear fingers
   c.time_scale = 100;
   c.object = MockObject::kNone;
   c.load_cell_noise_n = 0.0;

@@ -17,6 +17,10 @@ TEST(RigFit, ReproducesTheMockModelWithinItsBounds) {
   c.clock = MockClockMode::kStepped;
   c.object = MockObject::kNone;
   c.seed = 11;
+  // The fit's statistics are checked against a truth the lines can represent exactly: the
+  // default surface truth has curvature the lines lack (lack of fit), which a confidence band of
+  // the mean line does not cover (measured: 12 of 20 coefficients beyond 2 half widths).
+  c.finger_truth = "lines";
   MockDriver d(c);
   ASSERT_TRUE(d.configure().ok);
   ASSERT_TRUE(d.activate().ok);

@@ -114,10 +114,15 @@ TEST_P(SenseTubes, RecoversTheCompressionCurveAndGap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(StudyTubes, SenseTubes,
-                         testing::Values(Case{"thin", MockObject::kThin, 0.05},
-                                         Case{"slim", MockObject::kSlim, 0.05},
-                                         Case{"medium", MockObject::kMedium, 0.05},
-                                         Case{"thick", MockObject::kThick, 0.10}),
+                         // Limits with the independent truth (surface fingers, creeping tubes,
+                         // 0.3 px, perturbed calibration), measured 5.2, 5.3, 6.5 and 8.8 %:
+                         // the tube is captured ~1.5 s after settling, before it has relaxed to
+                         // its compression curve (rho 0.15, tau 2 s), so the sensed force lies
+                         // above the table. With the lines and no creep they were 5 % and 10 %.
+                         testing::Values(Case{"thin", MockObject::kThin, 0.10},
+                                         Case{"slim", MockObject::kSlim, 0.10},
+                                         Case{"medium", MockObject::kMedium, 0.10},
+                                         Case{"thick", MockObject::kThick, 0.12}),
                          [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
 
 // Two SPAs that behave differently (left 15 % stronger): the per-side path with per-side models
@@ -155,8 +160,11 @@ TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
               << t.right.deflection_mm << " " << s.right_deflection_mm << " " << t.right.force_n
               << " " << s.right_force_n << "\n";
     EXPECT_GT(t.left.deflection_mm, t.right.deflection_mm);
-    EXPECT_NEAR(s.left_deflection_mm, t.left.deflection_mm, 0.05);
-    EXPECT_NEAR(s.right_deflection_mm, t.right.deflection_mm, 0.05);
+    // Per side 0.15 mm: measured up to 0.111 mm with 0.3 px noise and the perturbed calibration
+    // (a lateral shift of the principal point moves the sides in opposite directions); 0.05 mm
+    // held with 0.1 px and the exact calibration.
+    EXPECT_NEAR(s.left_deflection_mm, t.left.deflection_mm, 0.15);
+    EXPECT_NEAR(s.right_deflection_mm, t.right.deflection_mm, 0.15);
     errors.push_back(std::abs(s.left_force_n - t.left.force_n) / t.left.force_n);
     errors.push_back(std::abs(s.right_force_n - t.right.force_n) / t.right.force_n);
   }

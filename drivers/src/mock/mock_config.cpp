@@ -14,6 +14,7 @@ std::vector<std::string> MockConfig::keys() {
           "pressure_resolution_kpa",
           "pressure_tau_s",
           "pressure_noise_kpa",
+          "finger_truth",
           "model_file",
           "left_force_scale",
           "left_force_offset_n",
@@ -24,12 +25,16 @@ std::vector<std::string> MockConfig::keys() {
           "gap_mm",
           "spring_stiffness_n_per_mm",
           "rest_tip_distance_mm",
+          "object_creep",
+          "object_creep_tau_s",
+          "object_hysteresis",
           "camera",
           "depth_mm",
           "pixel_noise_px",
           "image_noise",
           "occlusion_deformation_mm",
           "calibration_file",
+          "calibration_error",
           "rig",
           "rig_side",
           "rig_max_deflection_mm",
@@ -62,6 +67,7 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
       p.get_double("pressure_resolution_kpa", c.pressure_resolution_kpa, 0.0, 10.0);
   c.pressure_tau_s = p.get_double("pressure_tau_s", c.pressure_tau_s, 1e-4, 100.0);
   c.pressure_noise_kpa = p.get_double("pressure_noise_kpa", c.pressure_noise_kpa, 0.0, 10.0);
+  c.finger_truth = p.get_choice("finger_truth", c.finger_truth, {"surface", "lines"});
   c.model_file = p.get_string("model_file", c.model_file);
   c.left_force_scale = p.get_double("left_force_scale", c.left_force_scale, 0.1, 10.0);
   c.left_force_offset_n = p.get_double("left_force_offset_n", c.left_force_offset_n, -5.0, 5.0);
@@ -80,6 +86,9 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.spring_stiffness_n_per_mm =
       p.get_double("spring_stiffness_n_per_mm", c.spring_stiffness_n_per_mm, 1e-4, 1e3);
   c.rest_tip_distance_mm = p.get_double("rest_tip_distance_mm", c.rest_tip_distance_mm, 2.0, 80.0);
+  c.object_creep = p.get_double("object_creep", c.object_creep, 0.0, 1.0);
+  c.object_creep_tau_s = p.get_double("object_creep_tau_s", c.object_creep_tau_s, 0.01, 1000.0);
+  c.object_hysteresis = p.get_double("object_hysteresis", c.object_hysteresis, 0.0, 0.9);
   const std::string camera =
       p.get_choice("camera", "observations", {"none", "observations", "images"});
   c.camera = camera == "none"           ? MockCamera::kNone
@@ -91,6 +100,7 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.occlusion_deformation_mm =
       p.get_double("occlusion_deformation_mm", c.occlusion_deformation_mm, 0.0, kBig);
   c.calibration_file = p.get_string("calibration_file", c.calibration_file);
+  c.calibration_error = p.get_double("calibration_error", c.calibration_error, 0.0, 10.0);
   c.rig = p.get_bool("rig", c.rig);
   c.rig_side = p.get_choice("rig_side", c.rig_side, {"left", "right"});
   c.rig_max_deflection_mm =

@@ -8,6 +8,34 @@
 #include "spg/vision/calibration.hpp"
 
 namespace spg::drivers {
+namespace {
+
+/// The calibration a pipeline would have from a real chessboard calibration of this camera:
+/// focal lengths (1-sigma 0.3 %), principal points (1.5 px; rows kept consistent) and
+/// baseline (0.3 %) off by
+/// seeded normal draws times `scale` (docs/drivers.md, "Camera").
+vision::StereoCalibration perturbed_calibration(const vision::StereoCalibration& truth,
+                                                double scale, unsigned seed) {
+  vision::StereoCalibration c = truth;
+  if (!(scale > 0.0)) return c;
+  std::mt19937_64 rng(0x5eedca1bULL ^ seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  // A real stereo calibration keeps the pair's rows consistent (its epipolar error is a fraction
+  // of a pixel): the vertical principal point moves by a common amount (+0.1 px each), the
+  // horizontal ones and each camera's focal length independently.
+  const double cy = 1.5 * scale * n(rng);
+  for (cv::Matx33d* k : {&c.K1, &c.K2}) {
+    const double f = 1.0 + 0.003 * scale * n(rng);
+    (*k)(0, 0) *= f;
+    (*k)(1, 1) *= f;
+    (*k)(0, 2) += 1.5 * scale * n(rng);
+    (*k)(1, 2) += cy + 0.1 * scale * n(rng);
+  }
+  c.T = c.T * (1.0 + 0.003 * scale * n(rng));
+  return c;
+}
+
+}  // namespace
 
 MockDriver::MockDriver(MockConfig config) : impl_(std::make_unique<Impl>()) {
   impl_->cfg = std::move(config);
@@ -45,7 +73,7 @@ std::optional<vision::StereoCalibration> MockDriver::calibration() const {
   if (impl_->cfg.camera == MockCamera::kNone) {
     return std::nullopt;
   }
-  return impl_->calib;
+  return impl_->pipeline_calib;
 }
 
 int64_t MockDriver::now_ns() const {
@@ -71,8 +99,10 @@ MockTruth MockDriver::truth() const {
 
 MockSideTruth MockDriver::solve_side(bool left, double pressure_kpa) const {
   std::lock_guard<std::mutex> lock(impl_->m);
-  return impl_->side(left, pressure_kpa, false);
+  return impl_->side(left, pressure_kpa, false, false);
 }
+
+const vision::StereoCalibration& MockDriver::true_calibration() const { return impl_->calib; }
 
 void MockDriver::inject(MockFault fault, double value) {
   std::lock_guard<std::mutex> lock(impl_->m);
@@ -134,8 +164,13 @@ Status MockDriver::do_configure() {
   } catch (const Error& e) {
     return Status::failure(e.reason(), e.what());
   }
-  s.left_spa = {&s.model, c.left_force_scale, c.left_force_offset_n};
-  s.right_spa = {&s.model, c.right_force_scale, c.right_force_offset_n};
+  const mock::FingerSurface* surface =
+      c.finger_truth == "lines" ? nullptr : &mock::FingerSurface::study();
+  s.left_spa = {&s.model, surface, c.left_force_scale, c.left_force_offset_n};
+  s.right_spa = {&s.model, surface, c.right_force_scale, c.right_force_offset_n};
+  s.dynamics = {c.object_creep, c.object_creep_tau_s, c.object_hysteresis};
+  s.left_state = s.right_state = {};
+  s.pipeline_calib = perturbed_calibration(s.calib, c.calibration_error, c.seed);
   switch (c.object) {
     case MockObject::kNone:
       s.object = mock::ObjectLaw();

@@ -24,8 +24,11 @@ struct MockDriver::Impl {
   SpaModel model = default_srt_m3064_model();
   mock::SpaSide left_spa, right_spa;
   mock::ObjectLaw object;
+  mock::ObjectDynamics dynamics;
+  mock::ObjectState left_state, right_state;  ///< the object's history at each contact
   mock::SideGeometry geometry;
-  vision::StereoCalibration calib = vision::study_calibration();
+  vision::StereoCalibration calib = vision::study_calibration();  ///< the camera's truth
+  vision::StereoCalibration pipeline_calib = calib;               ///< what calibration() gives
   sim::Scene base_scene = sim::study_scene(0.0);
   cv::Vec3d centre_mm, axis;  ///< midpoint of the rest tips, unit left -> right
   MockClock::time_point t0 = MockClock::now();
@@ -67,13 +70,21 @@ struct MockDriver::Impl {
     const double since = std::max(reached_s, leak_since_s);
     return std::max(0.0, commanded - leak * std::max(0.0, t - since));
   }
-  /// Integrates the regulator up to now (first order toward the command, sagging with a leak).
+  bool has_history() const {
+    return object.present() && (dynamics.creep > 0.0 || dynamics.hysteresis > 0.0);
+  }
+  /// Integrates the regulator up to now (first order toward the command, sagging with a leak)
+  /// and the object's history (creep, hysteresis) along with it.
   void advance() {
     const double now = sim_now();
     const double tau = cfg.pressure_tau_s * slow;
-    // Sub-steps keep the leak's moving target accurate; without a leak one step is exact.
-    const int steps = leak > 0.0 ? std::max(1, static_cast<int>((now - sim_s) / 0.005)) : 1;
-    const double dt = (now - sim_s) / steps;
+    // Sub-steps keep the leak's moving target and the object's creep accurate (20 ms against
+    // time constants of 0.3 s and more; at most 4000 per call); otherwise one step is exact.
+    const double span = now - sim_s;
+    int steps = 1;
+    if (leak > 0.0) steps = std::max(steps, static_cast<int>(span / 0.005));
+    if (has_history()) steps = std::max(steps, std::min(4000, static_cast<int>(span / 0.02) + 1));
+    const double dt = span / steps;
     for (int i = 0; i < steps && dt > 0.0; ++i) {
       const double t = sim_s + dt * (i + 1);
       const double target = leak_target(t);
@@ -81,6 +92,13 @@ struct MockDriver::Impl {
       if (!reached && std::abs(pressure - commanded) <= kValveCloseKpa) {
         reached = true;
         reached_s = t;
+      }
+      if (has_history()) {
+        for (bool left : {true, false}) {
+          const MockSideTruth st = side(left, pressure, true);
+          mock::ObjectLaw::advance(left ? left_state : right_state, st.deformation_mm, dt,
+                                   dynamics);
+        }
       }
     }
     sim_s = std::max(sim_s, now);
@@ -95,10 +113,13 @@ struct MockDriver::Impl {
     return last_read;
   }
   bool rig_left() const { return cfg.rig_side == "left"; }
-  MockSideTruth side(bool left, double p, bool with_rig) const {
+  /// with_history false: the object's static backbone (hand checks).
+  MockSideTruth side(bool left, double p, bool with_rig, bool with_history = true) const {
     const double blocked = with_rig && cfg.rig && left == rig_left() ? rig_pos : kNaN;
-    MockSideTruth t =
-        mock::solve_equilibrium(left ? left_spa : right_spa, object, geometry, p, blocked);
+    MockSideTruth t = mock::solve_equilibrium(
+        left ? left_spa : right_spa, object, geometry, p, blocked,
+        with_history ? (left ? &left_state : &right_state) : nullptr, dynamics);
+    t.stiffness_n_per_mm = t.touching ? object.stiffness_n_per_mm(t.deformation_mm) : 0.0;
     const double half = rest_distance() / 2.0;
     const double sign = left ? -1.0 : 1.0;
     t.tip_mm = centre_mm + axis * (sign * (half - t.deflection_mm));

@@ -47,6 +47,32 @@ double ObjectLaw::force_n(double x) const {
   return f_[i - 1] + t * (f_[i] - f_[i - 1]);
 }
 
+double ObjectLaw::stiffness_n_per_mm(double x) const {
+  const double h = 1e-3;
+  if (!present()) return 0.0;
+  const double lo = std::max(0.0, x - h);
+  return (force_n(x + h) - force_n(lo)) / (x + h - lo);
+}
+
+double ObjectLaw::force_n(double x, const ObjectState* st, const ObjectDynamics& dyn) const {
+  const double b = force_n(x);
+  if (st == nullptr || !(x > 0.0)) return b;
+  double h = b;
+  if (x < st->peak_mm && dyn.hysteresis > 0.0)
+    h = b * (1.0 - dyn.hysteresis * (1.0 - x / st->peak_mm));
+  return std::max(0.0, h + dyn.creep * (b - force_n(st->lag_mm)));
+}
+
+void ObjectLaw::advance(ObjectState& st, double x, double dt, const ObjectDynamics& dyn) {
+  if (!(x > 0.0)) {
+    st.peak_mm = 0.0;
+  } else {
+    st.peak_mm = std::max(st.peak_mm, x);
+  }
+  const double target = std::max(x, 0.0);
+  st.lag_mm = target + (st.lag_mm - target) * std::exp(-dt / dyn.creep_tau_s);
+}
+
 void SpaSide::line(double p, double& a, double& b) const {
   const auto& lines = model->lines();
   const SpaLine& lo = lines.front();
@@ -72,10 +98,11 @@ void SpaSide::line(double p, double& a, double& b) const {
 }
 
 double SpaSide::force_n(double d, double p) const {
-  double a = 0.0, b = 0.0;
-  line(p, a, b);
   const double pmax = model->lines().back().pressure_kpa;
   const double share = pmax > 0.0 ? std::clamp(p / pmax, 0.0, 1.0) : 0.0;
+  if (surface != nullptr) return scale * surface->force_n(d, p) + offset_n * share;
+  double a = 0.0, b = 0.0;
+  line(p, a, b);
   return scale * (a * d + b) + offset_n * share;
 }
 
@@ -98,7 +125,8 @@ double bisect(H h, double lo, double hi) {
 }  // namespace
 
 MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object, const SideGeometry& g,
-                                double p, double blocked_at_mm) {
+                                double p, double blocked_at_mm, const ObjectState* state,
+                                const ObjectDynamics& dyn) {
   MockSideTruth t;
   t.gap_mm = g.gap_mm;
   const double lo = -g.max_opening_mm;
@@ -131,7 +159,7 @@ MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object, con
     t.force_n = t.at_midline ? fs(hi) : 0.0;  // at the midline the tips press on each other
     return t;
   }
-  const auto h = [&](double d) { return fs(d) - object.force_n(d - g.gap_mm); };
+  const auto h = [&](double d) { return fs(d) - object.force_n(d - g.gap_mm, state, dyn); };
   t.touching = true;
   if (h(hi) >= 0.0) {
     t.deflection_mm = hi;
@@ -140,7 +168,7 @@ MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object, con
     t.deflection_mm = bisect(h, g.gap_mm, hi);
   }
   t.deformation_mm = t.deflection_mm - g.gap_mm;
-  t.force_n = object.force_n(t.deformation_mm);
+  t.force_n = object.force_n(t.deformation_mm, state, dyn);
   return t;
 }
 

@@ -3,20 +3,48 @@
 // pressure and deflection, and each side's static equilibrium.
 #include <vector>
 
+#include "mock/finger_surface.hpp"
 #include "spg/core/spa_model.hpp"
 #include "spg/drivers/mock.hpp"
 
 namespace spg::drivers::mock {
 
+/// The object's memory at one contact: the deformation reached since contact was last lost
+/// (loading/unloading hysteresis) and the lagging deformation of its creep (first order).
+struct ObjectState {
+  double peak_mm = 0.0;
+  double lag_mm = 0.0;
+};
+
+/// Rate and history effects of the object (docs/drivers.md, "Object truth").
+struct ObjectDynamics {
+  double creep = 0.0;        ///< rho: extra force share of a sudden loading, relaxing away
+  double creep_tau_s = 2.0;  ///< relaxation time constant
+  double hysteresis = 0.0;   ///< eta: unloading force share lost at zero deformation
+};
+
 /// Force-deformation law of the object (per side: each tip deforms it by delta_O and feels F_O).
+/// Static (backbone) law B: the compression curve. With history and creep:
+///   H(x) = B(x) on loading (x >= peak), B(x) (1 - eta (1 - x / peak)) on unloading,
+///   F(x)  = H(x) + rho (B(x) - B(lag)), d lag / dt = (x - lag) / tau.
+/// Relaxed (lag = x) and freshly loaded it is B: a slow compression test measures the table.
 class ObjectLaw {
  public:
   ObjectLaw() = default;  ///< no object
   static ObjectLaw tube(MockObject which);
   static ObjectLaw spring(double stiffness_n_per_mm);
   bool present() const noexcept { return kind_ != MockObject::kNone; }
-  /// F_O(delta_O) >= 0, non-decreasing, 0 at 0. Beyond the table: linear with the last 1 mm slope.
+  /// Backbone B(delta_O) >= 0, non-decreasing, 0 at 0. Beyond the table: linear with the last
+  /// 1 mm slope.
   double force_n(double deformation_mm) const;
+  /// dB/d delta_O: the object's static stiffness (the truth sensing estimates).
+  double stiffness_n_per_mm(double deformation_mm) const;
+  /// F with history (state) and creep; state null: the static backbone.
+  double force_n(double deformation_mm, const ObjectState* state,
+                 const ObjectDynamics& dynamics) const;
+  /// Advances the state by dt at deformation x (contact lost at x <= 0 resets the peak).
+  static void advance(ObjectState& state, double deformation_mm, double dt_s,
+                      const ObjectDynamics& dynamics);
 
  private:
   MockObject kind_ = MockObject::kNone;
@@ -29,9 +57,11 @@ class ObjectLaw {
 const std::vector<double>& tube_table_deformation_mm();
 const std::vector<double>& tube_table_force_n(MockObject which);
 
-/// One SPA: F = scale * (a(P) d + b(P)) + offset * clamp(P / P_max_model, 0, 1).
+/// One SPA: F = scale * F0(d, P) + offset * clamp(P / P_max_model, 0, 1), F0 the finger surface
+/// when one is set (finger_truth = surface), else the model's lines a(P) d + b(P).
 struct SpaSide {
   const SpaModel* model = nullptr;
+  const FingerSurface* surface = nullptr;
   double scale = 1.0;
   double offset_n = 0.0;
   /// The line at P: inside the calibrated range the model's; below its lowest pressure the lowest
@@ -49,8 +79,10 @@ struct SideGeometry {
 
 /// Static equilibrium of one tip (fills deflection, force, deformation, touching, at_midline).
 /// blocked_at_mm: a rig stage blocks the tip there (NaN: no stage; the object is then ignored).
+/// state: the object's history (null: its static backbone).
 MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object,
                                 const SideGeometry& geometry, double pressure_kpa,
-                                double blocked_at_mm);
+                                double blocked_at_mm, const ObjectState* state = nullptr,
+                                const ObjectDynamics& dynamics = {});
 
 }  // namespace spg::drivers::mock

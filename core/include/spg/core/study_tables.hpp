@@ -8,5 +8,9 @@
 namespace spg {
 
 const std::string& study_compression_tests_csv();
+/// The study's raw blocked-force calibration of one SRT M3064 (Table 4, verbatim, as
+/// tests/data/spa_calibration_srt_m3064.csv): `delta_s_mm,pressure_kpa,force_n`. The mock's
+/// finger truth is a surface fitted to it (drivers/src/mock/finger_surface.cpp).
+const std::string& study_calibration_csv();
 
 }  // namespace spg

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "spg/core/classify.hpp"
 #include "spg/core/spa_model.hpp"
 #include "spg/drivers/driver.hpp"
 #include "spg/drivers/params.hpp"
@@ -48,6 +49,9 @@ struct MockConfig {
   double pressure_tau_s = 0.3;      ///< first-order time constant
   double pressure_noise_kpa = 0.1;  ///< 1-sigma sensor noise
   // SPAs.
+  /// "surface": a smooth surface fitted to the study's raw calibration (Table 4), independent of
+  /// the lines that sensing inverts; "lines": the SpaModel's own lines (model_file or default).
+  std::string finger_truth = "surface";
   std::string model_file;         ///< SpaModel text file; empty: default_srt_m3064_model()
   double left_force_scale = 1.0;  ///< F_left = scale * F_model + offset
   double left_force_offset_n = 0.0;
@@ -59,10 +63,18 @@ struct MockConfig {
   double gap_mm = 1.4;  ///< rest gap G per side (same both sides)
   double spring_stiffness_n_per_mm = 0.5;
   double rest_tip_distance_mm = 23.7;  ///< used only when object = none
+  double object_creep = 0.15;          ///< extra force share of a sudden loading, relaxing
+  double object_creep_tau_s = 2.0;     ///< creep (relaxation) time constant
+  double object_hysteresis = 0.1;      ///< unloading loses this share of the force near 0 mm
   // Camera.
   MockCamera camera = MockCamera::kObservations;
-  double depth_mm = 190.0;                ///< tips' depth in camera 1
-  double pixel_noise_px = 0.1;            ///< 1-sigma, observations and rendered images
+  double depth_mm = 190.0;      ///< tips' depth in camera 1
+  double pixel_noise_px = 0.3;  ///< 1-sigma, observations and rendered images
+  /// Scale of the error of the calibration the pipeline gets (calibration()) against the one the
+  /// camera renders with: per seed, focal lengths 1-sigma 0.3 %, principal points 1.5 px (the
+  /// vertical ones together, so rows stay consistent), baseline 0.3 %, times this (0: the
+  /// pipeline gets the exact calibration).
+  double calibration_error = 1.0;
   double image_noise = 2.0;               ///< grey-level noise of rendered images (1-sigma)
   double occlusion_deformation_mm = 4.0;  ///< tips sink into the object beyond this deformation
   std::string calibration_file;           ///< empty: vision::study_calibration()
@@ -95,8 +107,9 @@ struct MockSideTruth {
   bool touching = false;
   bool at_midline = false;  ///< motion bounded by the midline
   double gap_mm = 0.0;
-  cv::Vec3d tip_mm;   ///< in camera 1's frame
-  cv::Vec3d edge_mm;  ///< object's outer edge on this side (deformed)
+  double stiffness_n_per_mm = 0.0;  ///< the object's static stiffness at deformation_mm
+  cv::Vec3d tip_mm;                 ///< in camera 1's frame
+  cv::Vec3d edge_mm;                ///< object's outer edge on this side (deformed)
 };
 
 struct MockTruth {
@@ -111,6 +124,21 @@ struct MockTruth {
   double rig_position_mm = kNaN;  ///< NaN: stage not engaged
 };
 
+/// A stepwise compression test as a load-cell stage would run it (the study's: 0.1..6 mm).
+struct CompressionTestPlan {
+  double step_mm = 0.1;
+  int steps = 60;
+  double speed_mm_per_s = 0.1;  ///< stage speed between steps
+  double hold_s = 1.0;          ///< hold before each reading
+  unsigned seed = 1;            ///< load cell noise
+};
+
+/// The mock's object (config.object, with its creep and hysteresis) measured by a simulated
+/// compression test with the config's load cell noise and resolution: a template derived from
+/// the mock, independent of the table that defines it. Label: "thin", ..., "spring".
+StiffnessTemplate simulated_compression_test(const MockConfig& config,
+                                             const CompressionTestPlan& plan = {});
+
 class MockDriver final : public Driver {
  public:
   explicit MockDriver(MockConfig config);
@@ -118,7 +146,10 @@ class MockDriver final : public Driver {
 
   std::string kind() const override { return "mock"; }
   Capabilities capabilities() const override;
+  /// The calibration the pipeline gets: the camera's own, perturbed (calibration_error).
   std::optional<vision::StereoCalibration> calibration() const override;
+  /// The calibration the camera renders with (the truth).
+  const vision::StereoCalibration& true_calibration() const;
 
   /// Simulated steady clock: steady_clock at construction + simulated time (see clock).
   int64_t now_ns() const override;

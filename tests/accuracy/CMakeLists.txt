@@ -1,0 +1,7 @@
+# Accuracy and interval coverage on the mock against its truth (issue 11; docs/accuracy.md).
+add_library(spg_accuracy_support STATIC mock_accuracy.cpp)
+target_link_libraries(spg_accuracy_support PUBLIC spg_procedures spg_drivers PRIVATE spg_warnings)
+add_executable(spg-accuracy-bench bench_accuracy.cpp)
+target_link_libraries(spg-accuracy-bench PRIVATE spg_accuracy_support spg_warnings)
+add_test(NAME accuracy.bench COMMAND spg-accuracy-bench 20)
+set_tests_properties(accuracy.bench PROPERTIES LABELS bench TIMEOUT 1800)
