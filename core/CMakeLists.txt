@@ -1,5 +1,6 @@
 # spg_core: the science. std, Eigen and OpenCV math only: no I/O, clocks or transport.
-set(SPG_CORE_SOURCES error.cpp spa_model.cpp spa_fit.cpp default_model.cpp sensing.cpp planner.cpp classify.cpp
+set(SPG_CORE_SOURCES error.cpp spa_model.cpp spa_fit.cpp default_model.cpp sensing.cpp
+    sensing_uncertainty.cpp planner.cpp classify.cpp
     stats.cpp text_util.cpp)
 set(_srcs "")
 foreach(s ${SPG_CORE_SOURCES})

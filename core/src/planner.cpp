@@ -114,7 +114,10 @@ GraspPlanner::GraspPlanner(const StiffnessProfile& profile, const PlanLimits& li
         !std::isfinite(s.force_n) || s.pressure_kpa < 0.0) {
       throw InvalidArgument("PROFILE_UNUSABLE", "an accepted profile step has non-finite values");
     }
-    pts.push_back({s.pressure_kpa, s.deformation_mm, s.force_n});
+    GraspPrediction q{s.pressure_kpa, s.deformation_mm, s.force_n};
+    q.force_ci95_n = s.force_ci95_n;
+    q.deformation_ci95_mm = s.deformation_ci95_mm;
+    pts.push_back(q);
   }
   std::sort(pts.begin(), pts.end(), [](const GraspPrediction& a, const GraspPrediction& b) {
     return a.pressure_kpa < b.pressure_kpa;
@@ -127,7 +130,9 @@ GraspPlanner::GraspPlanner(const StiffnessProfile& profile, const PlanLimits& li
   }
   // The rest point: 0 kPa, no deformation, no force (unless a 0 kPa step was accepted).
   if (pts.empty() || pts.front().pressure_kpa > 0.0) {
-    pts.insert(pts.begin(), {0.0, 0.0, 0.0});
+    GraspPrediction rest{0.0, 0.0, 0.0};
+    rest.force_ci95_n = rest.deformation_ci95_mm = 0.0;
+    pts.insert(pts.begin(), rest);
   }
   if (pts.size() < 2) {
     throw FailedPrecondition("PROFILE_UNUSABLE",
@@ -143,6 +148,8 @@ GraspPlanner::GraspPlanner(const StiffnessProfile& profile, const PlanLimits& li
     dmax = std::max(dmax, std::max(q.deformation_mm, 0.0));
     fmax = std::max(fmax, std::max(q.force_n, 0.0));
     p_.push_back(q.pressure_kpa);
+    fci_.push_back(q.force_ci95_n);
+    dci_.push_back(q.deformation_ci95_mm);
     d_.push_back(dmax);
     f_.push_back(fmax);
   }
@@ -183,6 +190,14 @@ GraspPrediction GraspPlanner::predict(double pressure_kpa) const {
   g.pressure_kpa = pressure_kpa;
   g.deformation_mm = hermite(p_, d_, md_, pressure_kpa);
   g.force_n = hermite(p_, f_, mf_, pressure_kpa);
+  {
+    std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(p_.begin(), p_.end(), pressure_kpa) - p_.begin());
+    i = std::clamp<std::size_t>(i, 1, p_.size() - 1) - 1;
+    const double t = (pressure_kpa - p_[i]) / (p_[i + 1] - p_[i]);
+    g.force_ci95_n = fci_[i] + t * (fci_[i + 1] - fci_[i]);
+    g.deformation_ci95_mm = dci_[i] + t * (dci_[i + 1] - dci_[i]);
+  }
   if (std::isfinite(gap_mm_)) {
     g.deflection_mm = gap_mm_ + g.deformation_mm;
     g.extrapolated = g.deflection_mm > limits_.calibrated_deflection_mm;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "sensing_detail.hpp"
 #include "spg/core/error.hpp"
 #include "text_util.hpp"
 
@@ -19,20 +20,30 @@ std::string num(double v) { return detail::format_brief(v); }
 
 struct SideForce {
   double force_n = kNaN;
-  double ci95_n = kNaN;
+  double model_sigma_n = kNaN;   // the model's prediction error (1-sigma), lack of fit included
+  double ci95_n = kNaN;          // first order: prediction interval and a * deflection sigma
   double slope_n_per_mm = kNaN;  // model slope a at this pressure
 };
 
-/// Force and its 95 % half width at a deflection: the model band and the deflection sigma
-/// through the slope (dF = a d_delta), combined in quadrature.
-SideForce side_force(const SpaModel& m, double deflection_mm, double pressure_kpa,
-                     double sigma_mm) {
+/// Force and its first-order 95 % half width at a deflection: the model's prediction interval
+/// and the deflection sigma through the slope (dF = a d_delta), in quadrature.
+SideForce side_force(const SpaModel& m, double deflection_mm, double pressure_kpa, double sigma_mm,
+                     double pressure_sigma_kpa) {
   SideForce s;
   s.force_n = m.force_n(deflection_mm, pressure_kpa);
   s.slope_n_per_mm = m.line_at(pressure_kpa).slope_n_per_mm;
-  const double band = m.force_ci95_n(deflection_mm, pressure_kpa);
+  double pi = m.force_pi95_n(deflection_mm, pressure_kpa);
+  s.model_sigma_n = pi / kZ95;
+  // The applied pressure is known to pressure_sigma: dF/dP times it, in the same sigma.
+  const double lo = std::max(m.min_pressure_kpa(), pressure_kpa - 1.0);
+  const double hi = std::min(m.max_pressure_kpa(), pressure_kpa + 1.0);
+  if (hi > lo && pressure_sigma_kpa > 0.0) {
+    const double dfdp = (m.force_n(deflection_mm, hi) - m.force_n(deflection_mm, lo)) / (hi - lo);
+    s.model_sigma_n = std::hypot(s.model_sigma_n, dfdp * pressure_sigma_kpa);
+  }
+  pi = kZ95 * s.model_sigma_n;
   const double from_sigma = kZ95 * s.slope_n_per_mm * sigma_mm;
-  s.ci95_n = std::sqrt(band * band + from_sigma * from_sigma);
+  s.ci95_n = std::sqrt(pi * pi + from_sigma * from_sigma);
   return s;
 }
 
@@ -64,8 +75,13 @@ std::pair<double, double> local_slope(const std::vector<std::pair<double, double
 }
 
 void check_options(const SensingOptions& o) {
+  const VisionSigmas& v = o.vision;
   if (!(o.default_deflection_sigma_mm >= 0.0) || !std::isfinite(o.default_deflection_sigma_mm) ||
-      !(o.smoothing_half_width_mm > 0.0) || !std::isfinite(o.smoothing_half_width_mm)) {
+      !(o.smoothing_half_width_mm > 0.0) || !std::isfinite(o.smoothing_half_width_mm) ||
+      !(v.rest_mm >= 0.0) || !(v.edge_mm >= 0.0) || !(v.scale >= 0.0) ||
+      !std::isfinite(v.rest_mm) || !std::isfinite(v.edge_mm) || !(v.scale < 0.5) ||
+      !(v.pressure_kpa >= 0.0) || !std::isfinite(v.pressure_kpa) || o.replicas < 0 ||
+      o.replicas > 100000) {
     throw InvalidArgument("INVALID_OPTIONS",
                           "sensing options need a finite sigma >= 0 and a half width > 0");
   }
@@ -126,11 +142,14 @@ struct StepRules {
   bool per_side;
   double left_gap_mm, right_gap_mm, gap_mm;
   double default_sigma_mm;
+  double edge_sigma_mm;
+  double pressure_sigma_kpa;
 };
 
 /// One sweep sample through the method's rules: an accepted step (and its curve node), or a
 /// rejected step with its reason.
-ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<Node>& node) {
+ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<Node>& node,
+                       double model_z = 0.0) {
   ProfileStep st;
   st.pressure_kpa = s.pressure_kpa;
   st.symmetric_deflection_mm = s.symmetric_deflection_mm;
@@ -168,15 +187,18 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
   if (s.pressure_kpa < std::max(r.left.min_pressure_kpa(), r.right.min_pressure_kpa()) ||
       s.pressure_kpa > std::min(r.left.max_pressure_kpa(), r.right.max_pressure_kpa()))
     return reject("PRESSURE_OUT_OF_MODEL");
-  const SideForce fl = side_force(r.left, dl, s.pressure_kpa, sigma);
-  const SideForce fr = side_force(r.right, dr, s.pressure_kpa, sigma);
+  const SideForce fl = side_force(r.left, dl, s.pressure_kpa, sigma, r.pressure_sigma_kpa);
+  const SideForce fr = side_force(r.right, dr, s.pressure_kpa, sigma, r.pressure_sigma_kpa);
   // Beyond the free deflection the model says the tip cannot push.
   if (fl.force_n <= 0.0 || fr.force_n <= 0.0) return reject("NO_FORCE");
   st.deformation_mm = 0.5 * ((dl - gl) + (dr - gr));
-  st.force_n = 0.5 * (fl.force_n + fr.force_n);
-  // The two sides share the deflection measurement (and often the calibration): treat their
-  // errors as fully correlated, i.e. the half width of the mean is the mean of the half widths.
+  // model_z: a Monte Carlo replica's draw of the model's prediction error (shared by the sides).
+  st.force_n =
+      0.5 * (fl.force_n + fr.force_n) + model_z * 0.5 * (fl.model_sigma_n + fr.model_sigma_n);
+  // First order (replaced by the Monte Carlo unless options.replicas is 0). The two sides share
+  // the calibration: their errors are treated as fully correlated (mean of the half widths).
   st.force_ci95_n = 0.5 * (fl.ci95_n + fr.ci95_n);
+  st.deformation_ci95_mm = kZ95 * std::sqrt(sigma * sigma + r.edge_sigma_mm * r.edge_sigma_mm);
   if (r.per_side || have_sides) {
     const auto in_model = [](double d) { return d >= 0 && d <= 10; };
     const double l2 = r.per_side ? fl.force_n
@@ -196,7 +218,7 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
   n.p.pressure_kpa = st.pressure_kpa;
   n.p.deformation_mm = st.deformation_mm;
   n.p.force_n = st.force_n;
-  n.force_sigma = st.force_ci95_n / kZ95;
+  n.force_sigma = 0.5 * (fl.model_sigma_n + fr.model_sigma_n);  // the model's share only
   n.slope = 0.5 * (fl.slope_n_per_mm + fr.slope_n_per_mm);
   n.defl_sigma = sigma;
   node = n;
@@ -221,8 +243,9 @@ std::vector<double> local_stiffness(const std::vector<Node>& nodes) {
 }
 
 /// Smoothed stiffness: local quadratic LS fit in a window of +-h (at least the 3 nearest
-/// points). Effective force sigma per point: model band and the deflection sigma moving the
-/// point along x and y together, i.e. (a - k) * sigma_delta.
+/// points). Effective force sigma per point: the model's prediction error and the deflection
+/// sigma moving the point along x and y together, i.e. (a - k) * sigma_delta (the a sigma term
+/// counted once, here, not also in the force's sigma).
 void smooth_stiffness(std::vector<Node>& nodes, const std::vector<double>& k_local,
                       double half_width_mm) {
   for (auto& node : nodes) {
@@ -253,36 +276,31 @@ void smooth_stiffness(std::vector<Node>& nodes, const std::vector<double>& k_loc
 
 }  // namespace
 
-StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& model,
-                                 const SensingOptions& options) {
-  check_options(options);
-  if (input.samples.empty()) {
-    throw InvalidArgument("EMPTY_SWEEP", "the sweep has no samples");
-  }
-  if (model.left.empty()) {
-    throw FailedPrecondition("NO_MODEL", "no SPA model for the left side");
-  }
+namespace detail {
+
+StiffnessProfile sense_sorted(const std::vector<SweepSample>& samples, double left_gap_mm,
+                              double right_gap_mm, const GripperModel& model,
+                              const SensingOptions& options, const std::vector<double>* model_z) {
   const bool per_side = options.source == DeflectionSource::kPerSide;
-  const std::vector<SweepSample> samples = checked_samples(input, per_side);
   StiffnessProfile prof;
   prof.source = options.source;
-  const bool lg = std::isfinite(input.left_gap_mm), rg = std::isfinite(input.right_gap_mm);
-  prof.left_gap_mm = lg ? input.left_gap_mm : input.right_gap_mm;
-  prof.right_gap_mm = rg ? input.right_gap_mm : input.left_gap_mm;
+  prof.left_gap_mm = left_gap_mm;
+  prof.right_gap_mm = right_gap_mm;
   prof.gap_mm = 0.5 * (prof.left_gap_mm + prof.right_gap_mm);
-  prof.object_width_mm = input.object_width_mm;
-
   const StepRules rules{model.left,
                         model.right.empty() ? model.left : model.right,
                         per_side,
                         prof.left_gap_mm,
                         prof.right_gap_mm,
                         prof.gap_mm,
-                        options.default_deflection_sigma_mm};
+                        options.default_deflection_sigma_mm,
+                        options.vision.edge_mm,
+                        options.vision.pressure_kpa};
   std::vector<Node> nodes(1);  // the contact point first
   for (const auto& s : samples) {
     std::optional<Node> node;
-    prof.steps.push_back(sense_step(s, rules, node));
+    const double z = model_z ? (*model_z)[prof.steps.size()] : 0.0;
+    prof.steps.push_back(sense_step(s, rules, node, z));
     if (node) {
       node->step = prof.steps.size() - 1;
       nodes.push_back(*node);
@@ -315,6 +333,29 @@ StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& 
       st.stiffness_sigma_n_per_mm = nodes[i].p.stiffness_sigma_n_per_mm;
     }
   }
+  return prof;
+}
+
+}  // namespace detail
+
+StiffnessProfile sense_stiffness(const SensingInput& input, const GripperModel& model,
+                                 const SensingOptions& options) {
+  check_options(options);
+  if (input.samples.empty()) {
+    throw InvalidArgument("EMPTY_SWEEP", "the sweep has no samples");
+  }
+  if (model.left.empty()) {
+    throw FailedPrecondition("NO_MODEL", "no SPA model for the left side");
+  }
+  const bool per_side = options.source == DeflectionSource::kPerSide;
+  const std::vector<SweepSample> samples = checked_samples(input, per_side);
+  const bool lg = std::isfinite(input.left_gap_mm), rg = std::isfinite(input.right_gap_mm);
+  const double left_gap = lg ? input.left_gap_mm : input.right_gap_mm;
+  const double right_gap = rg ? input.right_gap_mm : input.left_gap_mm;
+  StiffnessProfile prof =
+      detail::sense_sorted(samples, left_gap, right_gap, model, options, nullptr);
+  prof.object_width_mm = input.object_width_mm;
+  detail::monte_carlo_intervals(prof, samples, model, options);
   return prof;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spg/core/error.hpp"
+#include "spg/core/stats.hpp"
 #include "text_util.hpp"
 
 namespace spg {
@@ -172,6 +173,15 @@ double SpaModel::force_ci95_n(double deflection_mm, double pressure_kpa) const {
   const double ca2 = l.slope_ci95_n_per_mm * l.slope_ci95_n_per_mm;
   const double v = l.intercept_ci95_n * l.intercept_ci95_n + ca2 * (dx * dx - xbar * xbar);
   return std::sqrt(std::max(v, 0.0));
+}
+
+double SpaModel::force_pi95_n(double deflection_mm, double pressure_kpa) const {
+  const double band = force_ci95_n(deflection_mm, pressure_kpa);
+  const SpaLine l = line_at(pressure_kpa);
+  if (l.points_used < 3 || !(l.rmse_n > 0.0)) return band;
+  const double n = l.points_used;
+  const double ts = student_t_quantile(0.975, n - 2.0) * l.rmse_n * std::sqrt(n / (n - 2.0));
+  return std::sqrt(band * band + ts * ts);
 }
 
 double SpaModel::deflection_mm(double force_n, double pressure_kpa) const {

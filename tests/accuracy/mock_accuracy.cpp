@@ -80,6 +80,7 @@ SweepRun sense_once(const Tube& tube, unsigned seed) {
     e.force_true_n = mean2(t.left.force_n, t.right.force_n);
     e.force_ci95_n = s.force_ci95_n;
     e.deformation_mm = s.deformation_mm;
+    e.deformation_ci95_mm = s.deformation_ci95_mm;
     e.deformation_true_mm = mean2(t.left.deformation_mm, t.right.deformation_mm);
     e.stiffness_n_per_mm = s.smoothed_stiffness_n_per_mm;
     e.stiffness_true_n_per_mm = mean2(t.left.stiffness_n_per_mm, t.right.stiffness_n_per_mm);

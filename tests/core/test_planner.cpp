@@ -251,3 +251,26 @@ TEST(Planner, FlagsDeflectionBeyondTheCalibratedRange) {
 }
 
 }  // namespace spg
+
+namespace spg {
+
+// Issue 11, section 2: a plan reports 95 % intervals, the sensed steps' interpolated over
+// pressure (0 at the rest point).
+TEST(Planner, PlansCarryTheProfilesIntervals) {
+  const SpaModel& m = default_srt_m3064_model();
+  const StiffnessProfile prof = sensed_linear(m, 0.3, 1.4);
+  const GraspPlanner g(prof, plan_limits(m));
+  for (const ProfileStep& s : prof.steps) {
+    if (!s.accepted) continue;
+    ASSERT_GT(s.force_ci95_n, 0.0);
+    ASSERT_GT(s.deformation_ci95_mm, 0.0);
+    const GraspPrediction p = g.predict(s.pressure_kpa);
+    EXPECT_DOUBLE_EQ(p.force_ci95_n, s.force_ci95_n);
+    EXPECT_DOUBLE_EQ(p.deformation_ci95_mm, s.deformation_ci95_mm);
+  }
+  const GraspPrediction mid = g.predict(55.0), a = g.predict(50.0), b = g.predict(60.0);
+  EXPECT_NEAR(mid.force_ci95_n, 0.5 * (a.force_ci95_n + b.force_ci95_n), 1e-12);
+  EXPECT_EQ(GraspPlanner(prof).predict(0.0).force_ci95_n, 0.0);
+}
+
+}  // namespace spg

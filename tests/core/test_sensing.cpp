@@ -99,24 +99,52 @@ TEST(Sensing, LinearObjectGivesItsStiffnessEverywhere) {
   }
 }
 
-TEST(Sensing, ForceUncertaintyCombinesBandAndDeflectionSigma) {
+TEST(Sensing, ForceUncertaintyCombinesPredictionIntervalAndDeflectionSigma) {
   const SpaModel& m = default_srt_m3064_model();
   SensingInput in = test::published_sweep("slim");
   in.samples[3].deflection_sigma_mm = 0.2;  // 30 kPa
   SensingOptions o;
   o.default_deflection_sigma_mm = 0.05;
-  const StiffnessProfile p = sense_stiffness(in, test::symmetric(m), o);
-  for (const auto& s : p.steps) {
+  o.vision = {0.0, 0.0, 0.0, 0.0};  // the per-step deflection and the model only
+  SensingOptions first = o;
+  first.replicas = 0;
+  const StiffnessProfile p = sense_stiffness(in, test::symmetric(m), first);
+  const StiffnessProfile mc = sense_stiffness(in, test::symmetric(m), o);
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    const ProfileStep& s = p.steps[i];
     if (!s.accepted) continue;
+    // First order: the model's prediction interval (not the mean line's band) and a sigma. The
+    // symmetric deflection averages both tips' per-step errors: sigma / sqrt(2).
     const double sigma = s.pressure_kpa == 30 ? 0.2 : 0.05;
-    const double band = m.force_ci95_n(s.deflection_mm, s.pressure_kpa);
+    const double pi = m.force_pi95_n(s.deflection_mm, s.pressure_kpa);
+    EXPECT_GT(pi, m.force_ci95_n(s.deflection_mm, s.pressure_kpa));
     const double a = m.line_at(s.pressure_kpa).slope_n_per_mm;
-    const double expect = std::sqrt(band * band + std::pow(1.959964 * a * sigma, 2));
+    const double expect = std::sqrt(pi * pi + std::pow(1.959964 * a * sigma, 2));
     EXPECT_NEAR(s.force_ci95_n, expect, 1e-6) << s.pressure_kpa;
-    EXPECT_GT(s.force_ci95_n, 0.0);
+    // The Monte Carlo (400 replicas: ~4 % sampling error of a sd) agrees where the first order
+    // is exact; its a sigma term is sigma / sqrt(2) (two tips), so it lies between.
+    const double lo = std::sqrt(pi * pi + std::pow(1.959964 * a * sigma / std::sqrt(2.0), 2));
+    EXPECT_GT(mc.steps[i].force_ci95_n, 0.85 * lo) << s.pressure_kpa;
+    EXPECT_LT(mc.steps[i].force_ci95_n, 1.15 * expect) << s.pressure_kpa;
   }
+  // The rest tips are shared by every deflection and the gap: they widen the force intervals but
+  // cancel in the deformation (a tip's position minus the edge's).
+  SensingOptions rest = o;
+  rest.vision.rest_mm = 0.2;
+  const StiffnessProfile shared = sense_stiffness(in, test::symmetric(m), rest);
+  int wider = 0, accepted = 0;
+  for (std::size_t i = 0; i < shared.steps.size(); ++i) {
+    if (!shared.steps[i].accepted || !mc.steps[i].accepted) continue;
+    ++accepted;
+    // Same seed, same draws: only the rest term differs.
+    wider += shared.steps[i].force_ci95_n > mc.steps[i].force_ci95_n;
+    EXPECT_NEAR(shared.steps[i].deformation_ci95_mm, mc.steps[i].deformation_ci95_mm,
+                0.15 * mc.steps[i].deformation_ci95_mm);
+  }
+  EXPECT_EQ(wider, accepted);
   // A larger deflection sigma everywhere gives a larger stiffness uncertainty.
   SensingOptions big = o;
+  big.vision = {};
   big.default_deflection_sigma_mm = 0.3;
   const StiffnessProfile q =
       sense_stiffness(test::published_sweep("slim"), test::symmetric(m), big);

@@ -11,6 +11,7 @@ v1::SpaLine to_proto(const SpaLine& l) {
   p.set_intercept_ci95_n(l.intercept_ci95_n);
   p.set_rmse_n(l.rmse_n);
   p.set_points_used(l.points_used);
+  p.set_mean_deflection_mm(l.mean_deflection_mm);
   return p;
 }
 
@@ -44,6 +45,7 @@ SpaModel from_proto(const v1::SpaModel& p) {
     s.intercept_ci95_n = l.intercept_ci95_n();
     s.rmse_n = l.rmse_n();
     s.points_used = l.points_used();
+    s.mean_deflection_mm = l.mean_deflection_mm();
     lines.push_back(s);
   }
   SpaModel m(std::move(lines), p.name());
@@ -76,6 +78,7 @@ v1::StiffnessProfile to_proto(const StiffnessProfile& s) {
     q->set_accepted(st.accepted);
     q->set_reason(st.reason);
     q->set_force_ci95_n(st.force_ci95_n);
+    q->set_deformation_ci95_mm(st.deformation_ci95_mm);
     q->set_left_force_n(st.left_force_n);
     q->set_right_force_n(st.right_force_n);
     q->set_force_mismatch_n(st.force_mismatch_n);
@@ -114,6 +117,7 @@ StiffnessProfile from_proto(const v1::StiffnessProfile& p) {
     st.accepted = q.accepted();
     st.reason = q.reason();
     st.force_ci95_n = q.force_ci95_n();
+    st.deformation_ci95_mm = q.deformation_ci95_mm();
     st.left_force_n = q.left_force_n();
     st.right_force_n = q.right_force_n();
     st.force_mismatch_n = q.force_mismatch_n();
@@ -186,6 +190,8 @@ v1::GraspPlan to_proto(const GraspPrediction& g) {
   p.set_predicted_force_n(g.force_n);
   p.set_predicted_deflection_mm(g.deflection_mm);
   p.set_extrapolated(g.extrapolated);
+  p.set_predicted_force_ci95_n(g.force_ci95_n);
+  p.set_predicted_deformation_ci95_mm(g.deformation_ci95_mm);
   return p;
 }
 

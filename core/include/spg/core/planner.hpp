@@ -15,6 +15,10 @@ struct GraspPrediction {
   double deflection_mm = kNaN;  ///< gap + deformation (NaN: the profile has no gap)
   /// The predicted deflection lies beyond the SPA model's calibrated deflection range.
   bool extrapolated = false;
+  /// 95 % half widths of the prediction: the sensed steps' intervals interpolated linearly over
+  /// pressure (0 at the rest point; NaN where the profile has none).
+  double force_ci95_n = kNaN;
+  double deformation_ci95_mm = kNaN;
 };
 
 /// What the SPA model that sensing and the closed loop use can evaluate: a plan outside its
@@ -68,7 +72,8 @@ class GraspPlanner {
   PlanLimits limits_;
   double gap_mm_ = kNaN;
   std::vector<double> p_, d_, f_;
-  std::vector<double> md_, mf_;  ///< Fritsch-Carlson tangents (per kPa)
+  std::vector<double> fci_, dci_;  ///< the knots' 95 % half widths
+  std::vector<double> md_, mf_;    ///< Fritsch-Carlson tangents (per kPa)
   int adjustments_ = 0;
 };
 

@@ -90,6 +90,10 @@ class SpaModel {
   double extrapolated_force_n(double deflection_mm, double pressure_kpa) const;
   /// Half width of the 95 % band of the force at (deflection, pressure), from the line's bounds.
   double force_ci95_n(double deflection_mm, double pressure_kpa) const;
+  /// Half width of the 95 % prediction interval of one finger's force at (deflection, pressure):
+  /// the mean line's band and the scatter about the line (its lack of fit included),
+  /// t * s * sqrt(1 + 1/n + (d - mean)^2 / Sxx). A line without RMSE or with n < 3: the band.
+  double force_pi95_n(double deflection_mm, double pressure_kpa) const;
   /// Deflection at which the tip force equals force_n at this pressure (0..10 mm or OutOfRange).
   double deflection_mm(double force_n, double pressure_kpa) const;
   /// Pressure at which the tip delivers force_n at deflection_mm (in range or OutOfRange).
