@@ -6,8 +6,8 @@ set(SPG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # tests with a CTest label (unit, integration, bench).
 add_subdirectory(support)
 # A missing folder is a configure error, never a silently smaller suite.
-foreach(area architecture core vision drivers procedures domain server clients integration dds interop
-             load bench fuzz fuzz_requests hardware)
+foreach(area architecture core vision drivers procedures domain server clients integration accuracy
+             dds interop load bench fuzz fuzz_requests hardware)
   add_subdirectory(${area})
 endforeach()
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spg/core/error.hpp"
+#include "spg/core/stats.hpp"
 #include "text_util.hpp"
 
 namespace spg {
@@ -54,6 +55,7 @@ std::string clean_name(std::string name) {
 
 constexpr std::size_t kMaxModelLines = 1000;  // limits of the text: docs/model.md
 const char* kMagic = "# spg-spa-model v1";
+const char* kCalibratedKey = "calibrated_deflection_mm:";
 const char* kHeader =
     "pressure_kpa,slope_n_per_mm,intercept_n,slope_ci95_n_per_mm,intercept_ci95_n,rmse_n,"
     "points_used,mean_deflection_mm";
@@ -142,6 +144,24 @@ double SpaModel::force_n(double deflection_mm, double pressure_kpa) const {
   return l.slope_n_per_mm * deflection_mm + l.intercept_n;
 }
 
+double SpaModel::extrapolated_force_n(double deflection_mm, double pressure_kpa) const {
+  require_finite(deflection_mm, "deflection_mm");
+  if (deflection_mm < 0.0) {
+    throw InvalidArgument("NEGATIVE_DEFLECTION",
+                          "deflection " + num(deflection_mm) + " mm is negative");
+  }
+  const SpaLine l = line_at(pressure_kpa);
+  return l.slope_n_per_mm * deflection_mm + l.intercept_n;
+}
+
+void SpaModel::set_calibrated_deflection_mm(double value) {
+  if (!std::isfinite(value) || !(value > 0.0) || value > kMaxDeflectionMm) {
+    throw InvalidArgument("INVALID_CALIBRATED_RANGE",
+                          "calibrated deflection " + num(value) + " mm must be in (0, 10] mm");
+  }
+  calibrated_deflection_mm_ = value;
+}
+
 double SpaModel::force_ci95_n(double deflection_mm, double pressure_kpa) const {
   check_deflection(deflection_mm);
   const SpaLine l = line_at(pressure_kpa);
@@ -153,6 +173,15 @@ double SpaModel::force_ci95_n(double deflection_mm, double pressure_kpa) const {
   const double ca2 = l.slope_ci95_n_per_mm * l.slope_ci95_n_per_mm;
   const double v = l.intercept_ci95_n * l.intercept_ci95_n + ca2 * (dx * dx - xbar * xbar);
   return std::sqrt(std::max(v, 0.0));
+}
+
+double SpaModel::force_pi95_n(double deflection_mm, double pressure_kpa) const {
+  const double band = force_ci95_n(deflection_mm, pressure_kpa);
+  const SpaLine l = line_at(pressure_kpa);
+  if (l.points_used < 3 || !(l.rmse_n > 0.0)) return band;
+  const double n = l.points_used;
+  const double ts = student_t_quantile(0.975, n - 2.0) * l.rmse_n * std::sqrt(n / (n - 2.0));
+  return std::sqrt(band * band + ts * ts);
 }
 
 double SpaModel::deflection_mm(double force_n, double pressure_kpa) const {
@@ -213,8 +242,11 @@ double SpaModel::free_deflection_mm(double pressure_kpa) const {
 std::string SpaModel::to_text() const {
   std::ostringstream out;
   out << kMagic << "\n"
-      << "name: " << clean_name(name_) << "\n"
-      << kHeader << "\n";
+      << "name: " << clean_name(name_) << "\n";
+  if (calibrated_deflection_mm_ < kMaxDeflectionMm) {
+    out << kCalibratedKey << ' ' << detail::format_number(calibrated_deflection_mm_) << "\n";
+  }
+  out << kHeader << "\n";
   for (const auto& l : lines_) {
     out << detail::format_number(l.pressure_kpa) << ',' << detail::format_number(l.slope_n_per_mm)
         << ',' << detail::format_number(l.intercept_n) << ','
@@ -241,6 +273,17 @@ SpaModel SpaModel::from_text(const std::string& text) {
   std::string name;
   if (i < lines.size() && lines[i].text.rfind("name:", 0) == 0) {
     name = clean_name(lines[i].text.substr(5));
+    ++i;
+  }
+  double calibrated = kMaxDeflectionMm;
+  const std::string key = kCalibratedKey;
+  if (i < lines.size() && lines[i].text.rfind(key, 0) == 0) {
+    calibrated = detail::parse_number(clean_name(lines[i].text.substr(key.size())), lines[i].number,
+                                      "calibrated_deflection_mm");
+    if (!(calibrated > 0.0) || calibrated > kMaxDeflectionMm) {
+      throw InvalidArgument("BAD_MODEL_TEXT", "line " + std::to_string(lines[i].number) +
+                                                  ": calibrated_deflection_mm must be in (0, 10]");
+    }
     ++i;
   }
   if (i >= lines.size() || lines[i].text != kHeader) {
@@ -287,7 +330,9 @@ SpaModel SpaModel::from_text(const std::string& text) {
     out.push_back(l);
   }
   try {
-    return SpaModel(std::move(out), std::move(name));
+    SpaModel model(std::move(out), std::move(name));
+    model.calibrated_deflection_mm_ = calibrated;
+    return model;
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(e.reason(), std::string("model text: ") + e.what());
   }
