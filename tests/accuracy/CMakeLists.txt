@@ -3,5 +3,6 @@ add_library(spg_accuracy_support STATIC mock_accuracy.cpp)
 target_link_libraries(spg_accuracy_support PUBLIC spg_procedures spg_drivers PRIVATE spg_warnings)
 add_executable(spg-accuracy-bench bench_accuracy.cpp)
 target_link_libraries(spg-accuracy-bench PRIVATE spg_accuracy_support spg_warnings)
-add_test(NAME accuracy.bench COMMAND spg-accuracy-bench 20)
+# Briefly in the suite (2 seeded sweeps a tube); the figures of docs/accuracy.md are from 20.
+add_test(NAME accuracy.bench COMMAND spg-accuracy-bench 2)
 set_tests_properties(accuracy.bench PROPERTIES LABELS bench TIMEOUT 1800)
