@@ -15,3 +15,11 @@ spg_driver_test(spg_drivers_integration integration
 if(TARGET opencv_imgcodecs)
   target_link_libraries(spg_drivers_integration PRIVATE opencv_imgcodecs)  # writes PNG recordings
 endif()
+
+# The camera (issue 10): parameters and failures (unit), rendered frames through real video files
+# and image sequences (integration).
+spg_driver_test(spg_drivers_camera_unit unit test_camera_params.cpp)
+spg_driver_test(spg_drivers_camera_video integration test_camera_video.cpp)
+foreach(t spg_drivers_camera_unit spg_drivers_camera_video)
+  target_link_libraries(${t} PRIVATE spg::sim spg_vision opencv_videoio opencv_imgcodecs)
+endforeach()
