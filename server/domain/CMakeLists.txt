@@ -4,7 +4,8 @@ add_library(spg_domain STATIC
   src/controller.cpp
   src/fit.cpp
   src/sense.cpp
-  src/grasp.cpp)
+  src/grasp.cpp
+  src/calibrate.cpp)
 add_library(spg::domain ALIAS spg_domain)
 target_include_directories(spg_domain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

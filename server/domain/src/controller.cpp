@@ -6,6 +6,7 @@
 #include "oplog.hpp"
 #include "spg/domain/validate.hpp"
 #include "spg/drivers/mock.hpp"
+#include "spg/vision/calibration.hpp"
 
 #ifndef SPG_VERSION
 #define SPG_VERSION "0.0.0"
@@ -21,13 +22,39 @@ Controller::Controller(Settings settings, storage::Storage& storage, drivers::Dr
       owner_(driver),
       sink_(sink),
       start_time_(std::chrono::system_clock::now()) {
-  if (auto cal = driver_.calibration()) {
+  // The active stored calibration (CalibrateCamera) wins over the driver's file.
+  try {
+    if (auto stored = storage_.active_calibration()) {
+      pipeline_ = std::make_shared<const vision::StereoPipeline>(
+          vision::calibration_from_string(stored->calibration_yaml));
+      spdlog::info("stereo calibration: {} ({}) from the storage", stored->id, stored->name);
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("the stored stereo calibration is unusable: {}", e.what());
+  }
+  if (auto cal = driver_.calibration(); cal && !pipeline_) {
     try {
-      pipeline_.emplace(*cal);
+      pipeline_ = std::make_shared<const vision::StereoPipeline>(*cal);
     } catch (const std::exception& e) {
       spdlog::error("the driver's stereo calibration is unusable: {}", e.what());
     }
   }
+}
+
+std::shared_ptr<const vision::StereoPipeline> Controller::pipeline() const {
+  std::lock_guard<std::mutex> lock(pipeline_mutex_);
+  return pipeline_;
+}
+
+std::optional<vision::StereoCalibration> Controller::active_calibration() const {
+  const auto p = pipeline();
+  if (!p) return std::nullopt;
+  return p->calibration();
+}
+
+void Controller::set_pipeline(std::shared_ptr<const vision::StereoPipeline> pipeline) {
+  std::lock_guard<std::mutex> lock(pipeline_mutex_);
+  pipeline_ = std::move(pipeline);
 }
 
 Controller::~Controller() = default;
@@ -159,7 +186,7 @@ DaemonInfo Controller::info() const {
   const drivers::Capabilities caps = driver_.capabilities();
   r.driver_description = caps.description;
   r.has_rig = caps.has_rig;
-  r.has_camera = caps.has_camera && pipeline_.has_value();
+  r.has_camera = caps.has_camera && pipeline() != nullptr;
   r.closed_loop = r.has_camera;
   r.min_pressure_kpa = min_pressure_kpa();
   r.max_pressure_kpa = max_pressure_kpa();

@@ -79,7 +79,8 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
       result.outcome = GraspOutcome::kPlanned;
       return result;
     }
-    if (command.closed_loop && !pipeline_)
+    const auto pipeline = this->pipeline();
+    if (command.closed_loop && !pipeline)
       throw FailedPrecondition("NO_CAMERA", "closed loop needs the stereo camera");
     const SpaModel spa = storage_.active_model().model;
 
@@ -106,7 +107,7 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
       try {
         return owner_.perform("Grasp", op.id, ctx.cancelled, [&](procedures::Motion& motion) {
           return procedures::run_grasp(
-              motion, loop, spa, pipeline_ ? &*pipeline_ : nullptr, planner ? &*planner : nullptr,
+              motion, loop, spa, pipeline.get(), planner ? &*planner : nullptr,
               [&](const procedures::TipReading& m) {
                 measurement_.set(m.left_mm, m.right_mm, m.valid ? m.force_n : drivers::kNaN);
               });

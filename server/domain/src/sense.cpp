@@ -85,14 +85,15 @@ StiffnessProfile Controller::run_sensing(const SenseCommand& command, const Call
   plan.settle = settle_rule(command, settings_.sensing);
   plan.release_between_steps = !command.hold_between_steps;
   plan.frames_per_step = frames_per_step(command, settings_.sensing);
-  if (!pipeline_)
+  const auto pipeline = this->pipeline();  // a CalibrateCamera meanwhile does not change it
+  if (!pipeline)
     throw FailedPrecondition("NO_CAMERA", "the driver has no usable stereo camera calibration");
 
   const auto steps = static_cast<std::uint32_t>(plan.pressures_kpa.size());
   const procedures::SweepResult sweep =
       owner_.perform("SenseStiffness", op.id, ctx.cancelled, [&](procedures::Motion& motion) {
         return procedures::run_sweep(
-            motion, *pipeline_, plan, [&](const procedures::SweepProgress& p) {
+            motion, *pipeline, plan, [&](const procedures::SweepProgress& p) {
               const auto k = static_cast<std::uint32_t>(std::max(0, p.step));
               motion.set_progress(k, steps);
               if (p.frame) note_frame(*p.frame, model.left);

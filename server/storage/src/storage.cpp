@@ -7,11 +7,13 @@
 
 #include "spg/core/error.hpp"
 #include "spg/wire/convert.hpp"
+#include "spg/wire/convert_camera.hpp"
 
 namespace spg::storage {
 namespace {
 
-constexpr int kSchemaVersion = 1;
+/// 1: models, profiles, templates, operations. 2: + camera calibrations (migrated from 1).
+constexpr int kSchemaVersion = 2;
 
 const char* const kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -26,6 +28,14 @@ CREATE TABLE IF NOT EXISTS templates(
 CREATE TABLE IF NOT EXISTS operations(
   id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL, start_ms INTEGER NOT NULL,
   end_ms INTEGER, status_code TEXT, reason TEXT, message TEXT, result_id TEXT);
+)sql";
+
+/// Schema 2 (also the migration from 1): stereo camera calibrations; the active one's id is the
+/// meta key 'active_calibration_id'.
+const char* const kSchemaV2 = R"sql(
+CREATE TABLE IF NOT EXISTS calibrations(
+  id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL, source TEXT NOT NULL,
+  created_ms INTEGER NOT NULL, body BLOB NOT NULL);
 )sql";
 
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
@@ -166,10 +176,16 @@ Storage::Storage(const std::string& path) {
     exec(db_, "PRAGMA foreign_keys=ON");
     Tx tx(db_);
     exec(db_, kSchema);
+    exec(db_, kSchemaV2);
     Stmt get(db_, "SELECT value FROM meta WHERE key='schema_version'");
     if (get.step()) {
-      if (get.text(0) != std::to_string(kSchemaVersion))
-        throw Error("STORAGE_ERROR", "schema version " + get.text(0) + " is not supported");
+      const std::string version = get.text(0);
+      if (version == "1") {  // migration 1 -> 2: the calibrations table (created above)
+        Stmt up(db_, "UPDATE meta SET value=? WHERE key='schema_version'");
+        up.bind(1, std::to_string(kSchemaVersion)).run();
+      } else if (version != std::to_string(kSchemaVersion)) {
+        throw Error("STORAGE_ERROR", "schema version " + version + " is not supported");
+      }
     } else {
       Stmt put(db_, "INSERT INTO meta(key, value) VALUES('schema_version', ?)");
       put.bind(1, std::to_string(kSchemaVersion)).run();
@@ -189,6 +205,9 @@ void Storage::load_cache_locked() {
   Stmt act(db_, "SELECT value FROM meta WHERE key='active_model_id'");
   active_model_id_.reset();
   if (act.step()) active_model_id_ = act.text(0);
+  Stmt cal(db_, "SELECT value FROM meta WHERE key='active_calibration_id'");
+  active_calibration_id_.reset();
+  if (cal.step()) active_calibration_id_ = cal.text(0);
   Stmt last(db_, "SELECT id FROM profiles ORDER BY id DESC LIMIT 1");
   latest_profile_id_.reset();
   if (last.step()) latest_profile_id_ = "profile-" + std::to_string(last.int64(0));
@@ -518,6 +537,64 @@ int Storage::close_interrupted_operations() {
           "nothing it would have stored was stored' WHERE end_ms IS NULL");
   up.bind(1, now_unix_ms()).run();
   return sqlite3_changes(db_);
+}
+
+namespace {
+
+StoredCalibration get_calibration_row(sqlite3* db, const std::string& id) {
+  Stmt get(db, "SELECT body FROM calibrations WHERE id=?");
+  get.bind(1, parse_id(id, "calibration-"));
+  if (!get.step()) throw NotFound("CALIBRATION_NOT_FOUND", "no camera calibration '" + id + "'");
+  return wire::stored_calibration_from_proto(
+      parse<v1::CameraCalibration>(get.text(0), "camera calibration"));
+}
+
+}  // namespace
+
+StoredCalibration Storage::add_calibration(StoredCalibration c, bool activate,
+                                           const std::string& operation_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Tx tx(db_);
+  const std::int64_t now = now_unix_ms();
+  Stmt ins(db_, "INSERT INTO calibrations(name, source, created_ms, body) VALUES(?, ?, ?, x'')");
+  ins.bind(1, c.name).bind(2, c.source).bind(3, now).run();
+  const std::int64_t row = sqlite3_last_insert_rowid(db_);
+  c.id = "calibration-" + std::to_string(row);
+  c.created_unix_ms = now;
+  c.active = false;  // the stored body never says active: the meta key does
+  Stmt body(db_, "UPDATE calibrations SET body=? WHERE id=?");
+  body.bind_blob(1, wire::to_proto(c).SerializeAsString()).bind(2, row).run();
+  if (activate) {
+    Stmt act(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES('active_calibration_id', ?)");
+    act.bind(1, c.id).run();
+  }
+  close_ok(db_, operation_id, c.id);
+  tx.commit();
+  if (activate) active_calibration_id_ = c.id;
+  c.active = activate;
+  return c;
+}
+
+StoredCalibration Storage::get_calibration(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  StoredCalibration c = get_calibration_row(db_, id);
+  c.active = active_calibration_id_ == c.id;
+  return c;
+}
+
+std::optional<StoredCalibration> Storage::active_calibration() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!active_calibration_id_) return std::nullopt;
+  StoredCalibration c = get_calibration_row(db_, *active_calibration_id_);
+  c.active = true;
+  return c;
+}
+
+std::size_t Storage::calibration_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Stmt n(db_, "SELECT COUNT(*) FROM calibrations");
+  n.step();
+  return static_cast<std::size_t>(n.int64(0));
 }
 
 }  // namespace spg::storage

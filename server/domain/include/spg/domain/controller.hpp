@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "spg/domain/camera.hpp"
 #include "spg/domain/events.hpp"
 #include "spg/domain/measurement.hpp"
 #include "spg/domain/settings.hpp"
@@ -50,6 +51,12 @@ class Controller {
   void delete_model(const std::string& id, const CallContext& ctx);
   void delete_profile(const std::string& id, const CallContext& ctx);
   void delete_template(const std::string& label, const CallContext& ctx);
+  /// Calibrates the stereo camera from chessboard views (image files or captured frames), stores
+  /// the calibration (and its file under settings.calibration_dir) and makes it the active one of
+  /// the vision pipeline. Refusals (TOO_FEW_VIEWS, BOARD_NOT_FOUND, RMS_TOO_HIGH, ...) store
+  /// nothing. camera.hpp.
+  CalibrateCameraOutcome calibrate_camera(const CalibrateCameraCommand& command,
+                                          const CallContext& ctx);
 
   // Reads (never wait for a motion).
   GripperStatus state() const;
@@ -62,6 +69,8 @@ class Controller {
   Page<StoredTemplate> list_templates(const PageRequest& page) const;
   Page<OperationRecord> list_operations(const PageRequest& page) const;
 
+  /// The stereo calibration the vision pipeline uses now (nullopt: no camera calibration).
+  std::optional<vision::StereoCalibration> active_calibration() const;
   /// The latest tip deflections and force estimate (cleared by a vent); thread-safe.
   TipMeasurement latest_measurement() const noexcept { return measurement_.get(); }
   const procedures::ActuationOwner& actuation() const noexcept { return owner_; }
@@ -84,6 +93,11 @@ class Controller {
   double max_pressure_kpa() const;
   std::vector<CalibrationPoint> rig_points(const RigGrid& grid, const CallContext& ctx,
                                            const Op& op);
+  std::vector<vision::StereoImages> capture_views(const CameraCaptureViews& capture,
+                                                  const CallContext& ctx, const Op& op);
+  /// The vision pipeline of the active calibration (null: none); a motion keeps the one it took.
+  std::shared_ptr<const vision::StereoPipeline> pipeline() const;
+  void set_pipeline(std::shared_ptr<const vision::StereoPipeline> pipeline);
   void set_last_error(const std::string& message);
   /// Throws Cancelled when the caller is gone: nothing may be stored after that.
   static void check_caller(const CallContext& ctx, const char* what);
@@ -93,7 +107,8 @@ class Controller {
   drivers::Driver& driver_;
   procedures::ActuationOwner owner_;
   EventSink* sink_;
-  std::optional<vision::StereoPipeline> pipeline_;
+  mutable std::mutex pipeline_mutex_;
+  std::shared_ptr<const vision::StereoPipeline> pipeline_;  ///< under pipeline_mutex_
   std::chrono::system_clock::time_point start_time_;
   mutable std::mutex error_mutex_;
   std::string last_error_;

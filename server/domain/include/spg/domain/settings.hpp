@@ -24,6 +24,8 @@ struct Settings {
   std::string gripper_id = "spg-1";
   SafetyLimits safety;
   SensingDefaults sensing;
+  /// Where CalibrateCamera writes its calibration files (stereo-<op id>.yml); empty: none.
+  std::string calibration_dir;
 };
 
 }  // namespace spg::domain

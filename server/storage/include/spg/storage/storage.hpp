@@ -1,5 +1,6 @@
 #pragma once
-// Persistent store of spgd: SQLite (WAL) with models, profiles, templates and the operation log.
+// Persistent store of spgd: SQLite (WAL) with models, profiles, templates, camera calibrations
+// and the operation log (schema version 2; a version-1 database is migrated on open).
 // Items are kept as serialised spg.v1 messages plus indexed columns, but the API speaks the
 // domain's records (spg/domain/records.hpp). Every write is one transaction: a failed write leaves
 // the stored data as it was. Thread safe (one connection, serialised by a mutex). The active model
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "spg/domain/camera.hpp"
 #include "spg/domain/records.hpp"
 
 struct sqlite3;
@@ -23,6 +25,7 @@ namespace spg::storage {
 using domain::OperationRecord;
 using domain::Page;
 using domain::PageRequest;
+using domain::StoredCalibration;
 using domain::StoredModel;
 using domain::StoredProfile;
 using domain::StoredTemplate;
@@ -77,6 +80,16 @@ class Storage {
   void delete_template(const std::string& label);
   std::size_t template_count() const;
 
+  // Stereo camera calibrations ("calibration-<n>"; schema 2). get throws
+  // NotFound("CALIBRATION_NOT_FOUND").
+  /// `operation_id` as for add_model; `activate` makes it the active calibration.
+  StoredCalibration add_calibration(StoredCalibration calibration, bool activate,
+                                    const std::string& operation_id = {});
+  StoredCalibration get_calibration(const std::string& id) const;
+  /// The active calibration, if one was ever activated.
+  std::optional<StoredCalibration> active_calibration() const;
+  std::size_t calibration_count() const;
+
   // Operation log.
   std::string begin_operation(const std::string& name);
   void finish_operation(const std::string& id, const std::string& status_code,
@@ -96,6 +109,7 @@ class Storage {
   sqlite3* db_ = nullptr;
   std::optional<std::string> active_model_id_;    ///< cache, written under mutex_
   std::optional<std::string> latest_profile_id_;  ///< cache, written under mutex_
+  std::optional<std::string> active_calibration_id_;  ///< cache, written under mutex_
 };
 
 /// Milliseconds since the Unix epoch, now.
