@@ -118,4 +118,9 @@ void GripperService::handle(Ctx* c, const v1::DeleteTemplateRequest& q, Empty*) 
   ctl_.delete_template(bounded("label", q.label()), call_context(c));
 }
 
+void GripperService::handle(Ctx* c, const v1::CalibrateCameraRequest& q,
+                            v1::CalibrateCameraResponse* r) {
+  *r = to_response(ctl_.calibrate_camera(to_command(q), call_context(c)));
+}
+
 }  // namespace spg::api

@@ -142,11 +142,17 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
   if (cfg.gripper_id.empty()) throw ConfigError("gripper_id", "must not be empty");
 
   const YAML::Node storage = section(root, "storage");
-  if (storage) reject_unknown(storage, "storage", {"path", "templates"});
+  if (storage) reject_unknown(storage, "storage", {"path", "templates", "calibrations"});
   cfg.storage_path = scalar<std::string>(storage, "storage", "path", cfg.storage_path);
   if (cfg.storage_path.empty()) throw ConfigError("storage.path", "must not be empty");
   if (cfg.storage_path != ":memory:") cfg.storage_path = resolve(cfg.storage_path, base_dir);
   cfg.templates_path = resolve(scalar<std::string>(storage, "storage", "templates", ""), base_dir);
+  // CalibrateCamera's files: storage.calibrations, else "calibrations" next to the database.
+  cfg.calibration_dir = scalar<std::string>(storage, "storage", "calibrations", "");
+  if (!cfg.calibration_dir.empty())
+    cfg.calibration_dir = resolve(cfg.calibration_dir, base_dir);
+  else if (cfg.storage_path != ":memory:")
+    cfg.calibration_dir = (fs::path(cfg.storage_path).parent_path() / "calibrations").string();
 
   parse_driver(root, base_dir, cfg);
 

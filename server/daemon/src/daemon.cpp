@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "spg/api/requests.hpp"
 #include "spg/api/service.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/core/error.hpp"
@@ -121,7 +122,7 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
     else
       spdlog::error("telemetry disabled: {}", error);
   }
-  domain::Settings settings{cfg.gripper_id, cfg.safety, cfg.sensing};
+  domain::Settings settings{cfg.gripper_id, cfg.safety, cfg.sensing, cfg.calibration_dir};
   d.controller = std::make_unique<domain::Controller>(std::move(settings), *d.storage, *d.driver,
                                                       d.sink.get());
   // Whatever an earlier run left (a killed daemon cannot vent): start from a vented gripper.
@@ -134,6 +135,8 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   grpc::ServerBuilder builder;
   builder.AddListeningPort(cfg.listen, grpc::InsecureServerCredentials(), &d.port);
   builder.RegisterService(d.service.get());
+  // CalibrateCamera carries its image pairs (api/requests.hpp kMaxRequestBytes).
+  builder.SetMaxReceiveMessageSize(static_cast<int>(api::kMaxRequestBytes));
   d.server = builder.BuildAndStart();
   if (!d.server || d.port == 0) {
     d.controller->vent_now();

@@ -50,6 +50,7 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
   SPG_API_UNARY(DeleteModel, v1::DeleteModelRequest, Empty)
   SPG_API_UNARY(DeleteProfile, v1::DeleteProfileRequest, Empty)
   SPG_API_UNARY(DeleteTemplate, v1::DeleteTemplateRequest, Empty)
+  SPG_API_UNARY(CalibrateCamera, v1::CalibrateCameraRequest, v1::CalibrateCameraResponse)
 #undef SPG_API_UNARY
 
   /// One unary call on any stream with `bool Read(Req*)` (false: the bytes do not parse) and
@@ -88,6 +89,7 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
   void handle(Ctx* c, const v1::DeleteModelRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteProfileRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteTemplateRequest& q, Empty* r);
+  void handle(Ctx* c, const v1::CalibrateCameraRequest& q, v1::CalibrateCameraResponse* r);
 
   domain::Controller& ctl_;
   std::atomic<std::size_t> in_flight_{0};
