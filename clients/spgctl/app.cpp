@@ -58,6 +58,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_grasp_commands(app, ctx);
   add_template_commands(app, ctx);
   add_plot_commands(app, ctx);
+  add_camera_commands(app, ctx);
 
   // Name an unknown subcommand (CLI11 would only say that one is required).
   for (size_t i = 1; i < args.size(); ++i) {

@@ -61,9 +61,19 @@ void add_sense_commands(CLI::App& app, Context& ctx);     // sense, profiles
 void add_grasp_commands(CLI::App& app, Context& ctx);     // grasp
 void add_template_commands(CLI::App& app, Context& ctx);  // templates
 void add_plot_commands(CLI::App& app, Context& ctx);      // plot
+void add_camera_commands(CLI::App& app, Context& ctx);    // calibrate-camera
 
 /// Parses argv, runs the chosen subcommand, returns the exit status.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// One stereo view of a folder of calibration images: cam2 empty for a side-by-side image.
+struct ImagePairFiles {
+  std::string cam1, cam2;
+};
+/// The image files of a folder (png, jpg, jpeg, bmp, tif, tiff), by name: `<x>_cam1.<ext>` with
+/// `<x>_cam2.<ext>` (or `_left` / `_right`) form a pair, any other file is a side-by-side pair.
+/// Throws LocalError for an unreadable folder or a camera-1 file without its camera-2 file.
+std::vector<ImagePairFiles> image_pairs_in(const std::string& folder);
 
 /// Whole file as text; throws LocalError naming the path.
 std::string read_text_file(const std::string& path);

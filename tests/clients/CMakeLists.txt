@@ -3,7 +3,7 @@ if(NOT TARGET spgctl_lib)
   return()
 endif()
 add_executable(spg_clients_unit_tests
-  test_spgctl_args.cpp test_spgctl_output.cpp test_plot.cpp)
+  test_spgctl_args.cpp test_spgctl_output.cpp test_plot.cpp test_spgctl_camera.cpp)
 target_link_libraries(spg_clients_unit_tests PRIVATE spgctl_lib spg::test_support GTest::gtest_main
   spg_warnings)
 gtest_discover_tests(spg_clients_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)

@@ -1,13 +1,16 @@
 # Unit tests of the daemon's parts, and the Gripper service in-process over a real channel.
-add_executable(test_server_units test_config.cpp test_storage.cpp test_status.cpp)
-target_link_libraries(test_server_units PRIVATE spg_server spg_storage spg_api GTest::gtest_main spg_warnings)
+add_executable(test_server_units test_config.cpp test_storage.cpp test_status.cpp
+  test_storage_calibration.cpp)
+target_link_libraries(test_server_units PRIVATE spg_server spg_storage spg_api GTest::gtest_main spg_warnings
+  SQLite::SQLite3)
 target_compile_definitions(test_server_units PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
 gtest_discover_tests(test_server_units PROPERTIES LABELS unit)
 
 # The real Daemon (mock driver, temporary SQLite, 127.0.0.1:0) and a real client channel.
 add_executable(test_server_service test_service_errors.cpp test_service_motion.cpp
-  test_service_limits.cpp test_service_malformed.cpp)
-target_link_libraries(test_server_service PRIVATE spg_server GTest::gtest_main spg_warnings)
+  test_service_limits.cpp test_service_malformed.cpp test_service_camera.cpp)
+target_link_libraries(test_server_service PRIVATE spg_server GTest::gtest_main spg_warnings
+  spg::sim spg::test_support opencv_imgcodecs)
 target_compile_definitions(test_server_service PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
 gtest_discover_tests(test_server_service PROPERTIES LABELS integration RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 60)

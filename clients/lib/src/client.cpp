@@ -107,6 +107,10 @@ bool Client::wait_connected() const {
 v1::FitSPAModelResponse Client::fit_model(const v1::FitSPAModelRequest& request) const {
   return SPG_CALL(FitSPAModelResponse, FitSPAModel, request);
 }
+v1::CalibrateCameraResponse Client::calibrate_camera(
+    const v1::CalibrateCameraRequest& request) const {
+  return SPG_CALL(CalibrateCameraResponse, CalibrateCamera, request);
+}
 v1::SenseStiffnessResponse Client::sense(const v1::SenseStiffnessRequest& request) const {
   return SPG_CALL(SenseStiffnessResponse, SenseStiffness, request);
 }

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -123,6 +124,9 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
       spdlog::error("telemetry disabled: {}", error);
   }
   domain::Settings settings{cfg.gripper_id, cfg.safety, cfg.sensing, cfg.calibration_dir};
+  if (settings.calibration_dir.empty() && cfg.storage_path != ":memory:")
+    settings.calibration_dir =
+        (std::filesystem::path(cfg.storage_path).parent_path() / "calibrations").string();
   d.controller = std::make_unique<domain::Controller>(std::move(settings), *d.storage, *d.driver,
                                                       d.sink.get());
   // Whatever an earlier run left (a killed daemon cannot vent): start from a vented gripper.

@@ -82,6 +82,7 @@ class Client {
   v1::StiffnessTemplate get_template(const std::string& label) const;
   v1::ImportTemplateResponse import_template(const v1::ImportTemplateRequest& request) const;
   v1::ListOperationsResponse list_operations(unsigned limit = 0) const;
+  v1::CalibrateCameraResponse calibrate_camera(const v1::CalibrateCameraRequest& request) const;
 
  private:
   struct Impl;

@@ -45,8 +45,8 @@ struct DaemonConfig {
   std::string log_level = "info";
   /// Optional compression-test table imported as templates on first start (empty: built-in).
   std::string templates_path;
-  /// Folder of CalibrateCamera's calibration files (storage.calibrations; default: the folder
-  /// "calibrations" next to the database; empty for an in-memory database: no files).
+  /// Folder of CalibrateCamera's calibration files (storage.calibrations). Empty: the folder
+  /// "calibrations" next to the database (none for an in-memory database: no files).
   std::string calibration_dir;
 };
 
