@@ -45,7 +45,7 @@ endif()
 # Every dependency comes from Debian 12 packages (deploy/setup.sh).
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files are incomplete
 find_package(gRPC CONFIG REQUIRED)

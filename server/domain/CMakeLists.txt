@@ -5,14 +5,15 @@ add_library(spg_domain STATIC
   src/fit.cpp
   src/sense.cpp
   src/grasp.cpp
-  src/recovery.cpp)
+  src/recovery.cpp
+  src/calibrate.cpp)
 add_library(spg::domain ALIAS spg_domain)
 target_include_directories(spg_domain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(spg_domain PRIVATE SPG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spg_domain
   PUBLIC spg_core spg_vision spg_drivers spg_procedures spg_storage
-  PRIVATE spg_warnings spdlog::spdlog)
+  PRIVATE spg_warnings spdlog::spdlog opencv_imgcodecs)  # imgcodecs: CalibrateCamera's image pairs
 set_target_properties(spg_domain PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The domain's value types alone (records, settings), for the storage and the wire converters.

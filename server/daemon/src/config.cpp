@@ -165,11 +165,14 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
   if (cfg.gripper_id.empty()) throw ConfigError("gripper_id", "must not be empty");
 
   const YAML::Node storage = section(root, "storage");
-  if (storage) reject_unknown(storage, "storage", {"path", "templates"});
+  if (storage) reject_unknown(storage, "storage", {"path", "templates", "calibrations"});
   cfg.storage_path = scalar<std::string>(storage, "storage", "path", cfg.storage_path);
   if (cfg.storage_path.empty()) throw ConfigError("storage.path", "must not be empty");
   if (cfg.storage_path != ":memory:") cfg.storage_path = resolve(cfg.storage_path, base_dir);
   cfg.templates_path = resolve(scalar<std::string>(storage, "storage", "templates", ""), base_dir);
+  // CalibrateCamera's files (empty: the daemon's default, "calibrations" next to the database).
+  cfg.calibration_dir =
+      resolve(scalar<std::string>(storage, "storage", "calibrations", ""), base_dir);
 
   parse_driver(root, base_dir, cfg);
 

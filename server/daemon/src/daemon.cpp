@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -13,6 +14,7 @@
 
 #include "grpc/health/v1/health.pb.h"
 #include "reflection_v1.hpp"
+#include "spg/api/requests.hpp"
 #include "spg/api/service.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/core/error.hpp"
@@ -161,7 +163,10 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
       spdlog::error("telemetry disabled: {}", error);
     }
   }
-  domain::Settings settings{cfg.gripper_id, cfg.safety, cfg.sensing};
+  domain::Settings settings{cfg.gripper_id, cfg.safety, cfg.sensing, cfg.calibration_dir};
+  if (settings.calibration_dir.empty() && cfg.storage_path != ":memory:")
+    settings.calibration_dir =
+        (std::filesystem::path(cfg.storage_path).parent_path() / "calibrations").string();
   d.controller = std::make_unique<domain::Controller>(std::move(settings), *d.storage, *d.driver,
                                                       d.sink.get());
   // Whatever an earlier run left (a killed daemon cannot vent): start from a vented gripper.
@@ -187,6 +192,8 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
                                "grpc.reflection.v1alpha.ServerReflection",
                                grpc::reflection::v1::ServerReflection::service_full_name()});
   builder.RegisterService(d.reflection_v1.get());
+  // CalibrateCamera carries its image pairs (api/requests.hpp kMaxRequestBytes).
+  builder.SetMaxReceiveMessageSize(static_cast<int>(api::kMaxRequestBytes));
   d.server = builder.BuildAndStart();
   if (!d.server || d.port == 0) {
     d.controller->vent_now();

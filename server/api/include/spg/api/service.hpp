@@ -54,6 +54,7 @@ class GripperService final : public v1::Gripper::StreamedService {
   SPG_API_UNARY(DeleteModel, v1::DeleteModelRequest, Empty)
   SPG_API_UNARY(DeleteProfile, v1::DeleteProfileRequest, Empty)
   SPG_API_UNARY(DeleteTemplate, v1::DeleteTemplateRequest, Empty)
+  SPG_API_UNARY(CalibrateCamera, v1::CalibrateCameraRequest, v1::CalibrateCameraResponse)
 #undef SPG_API_UNARY
   template <class Req, class Event>
   using Split = grpc::ServerSplitStreamer<Req, Event>;
@@ -120,6 +121,7 @@ class GripperService final : public v1::Gripper::StreamedService {
   void handle(Ctx* c, const v1::DeleteModelRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteProfileRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteTemplateRequest& q, Empty* r);
+  void handle(Ctx* c, const v1::CalibrateCameraRequest& q, v1::CalibrateCameraResponse* r);
 
   domain::Controller& ctl_;
   std::atomic<std::size_t> in_flight_{0};
