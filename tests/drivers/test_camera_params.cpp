@@ -12,7 +12,7 @@ namespace {
 
 std::string reason_of(const DriverParams& p) {
   try {
-    (void)make_camera_device(p);
+    (void)make_video_camera_device(p);
   } catch (const InvalidArgument& e) {
     return e.reason() + " " + e.what();
   }
@@ -76,7 +76,7 @@ TEST(CameraParams, ACalibrationOfAnotherSizeOrUnreadableIsRefused) {
 TEST(CameraOpen, AMissingDeviceOrFileIsNamed) {
   TempDir dir("spg-camera");
   for (const std::string& name : {std::string("/dev/video97"), (dir / "missing.avi").string()}) {
-    auto camera = make_camera_device({{"camera.device", name}});
+    auto camera = make_video_camera_device({{"camera.device", name}});
     const Status s = camera->open();
     EXPECT_EQ(s.reason, "CAMERA_OPEN_FAILED");
     EXPECT_NE(s.detail.find(name), std::string::npos) << s.detail;
@@ -86,7 +86,7 @@ TEST(CameraOpen, AMissingDeviceOrFileIsNamed) {
   // The second of two devices missing: named too, and nothing is left open.
   const std::string video = (dir / "one.avi").string();
   spg::test::write_mjpg(video, {cv::Mat(720, 1280, CV_8UC3, cv::Scalar::all(100))});
-  auto two = make_camera_device({{"camera.layout", "two_devices"},
+  auto two = make_video_camera_device({{"camera.layout", "two_devices"},
                                  {"camera.device", video},
                                  {"camera.device2", (dir / "two.avi").string()}});
   const Status s = two->open();
@@ -99,7 +99,7 @@ TEST(CameraOpen, ASourceOfAnotherFrameSizeIsRefused) {
   TempDir dir("spg-camera");
   const std::string video = (dir / "small.avi").string();
   spg::test::write_mjpg(video, {cv::Mat(480, 1280, CV_8UC3, cv::Scalar::all(100))});
-  auto camera = make_camera_device({{"camera.device", video}});
+  auto camera = make_video_camera_device({{"camera.device", video}});
   const Status s = camera->open();
   EXPECT_EQ(s.reason, "CAMERA_OPEN_FAILED");
   EXPECT_NE(s.detail.find("gives 1280x480"), std::string::npos) << s.detail;

@@ -61,7 +61,7 @@ TEST_P(SideBySideVideo, ReadsBackTheRenderedViewsThenLosesTheCameraAtTheEndAndRe
                             {"camera.backend", GetParam()},
                             {"camera.calibration", calibration_},
                             {"regulator.host", "ignored: not a camera key"}};
-  auto camera = make_camera_device(params);
+  auto camera = make_video_camera_device(params);
   ASSERT_TRUE(camera->calibration().has_value());
   const vision::StereoPipeline pipe(*camera->calibration());
   ASSERT_TRUE(camera->open().ok);
@@ -122,7 +122,7 @@ TEST(CameraImageSequence, ReadsAPrintfPatternThroughTheSameCode) {
     std::snprintf(name, sizeof name, "pair_%03d.png", k);
     ASSERT_TRUE(cv::imwrite((dir / name).string(), spg::test::side_by_side(frames[k])));
   }
-  auto camera = make_camera_device({{"camera.device", (dir / "pair_%03d.png").string()}});
+  auto camera = make_video_camera_device({{"camera.device", (dir / "pair_%03d.png").string()}});
   EXPECT_FALSE(camera->calibration().has_value());
   ASSERT_TRUE(camera->open().ok);
   EXPECT_NE(camera->describe().find("images "), std::string::npos) << camera->describe();
@@ -146,7 +146,7 @@ TEST(CameraTwoDevices, TwoFilesGiveCameraOneAndCameraTwo) {
   }
   spg::test::write_mjpg((dir / "cam1.avi").string(), one);
   spg::test::write_mjpg((dir / "cam2.avi").string(), two);
-  auto camera = make_camera_device({{"camera.layout", "two_devices"},
+  auto camera = make_video_camera_device({{"camera.layout", "two_devices"},
                                     {"camera.device", (dir / "cam1.avi").string()},
                                     {"camera.device2", (dir / "cam2.avi").string()},
                                     {"camera.calibration", spg::test::write_calibration(dir)}});

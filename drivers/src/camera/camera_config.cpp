@@ -59,7 +59,7 @@ CameraConfig CameraConfig::from_params(const DriverParams& params, const std::st
   return c;
 }
 
-std::unique_ptr<CameraDevice> make_camera_device(const DriverParams& params) {
+std::unique_ptr<CameraDevice> make_video_camera_device(const DriverParams& params) {
   return std::make_unique<VideoCameraDevice>(CameraConfig::from_params(params));
 }
 

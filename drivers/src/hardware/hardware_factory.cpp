@@ -6,7 +6,7 @@
 namespace spg::drivers {
 namespace {
 bool is_camera_key(const std::string& key) {
-  return key == "camera" || key.rfind("camera_", 0) == 0;
+  return key == "camera" || key.rfind("camera.", 0) == 0;
 }
 }  // namespace
 

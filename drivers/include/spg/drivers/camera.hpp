@@ -107,8 +107,9 @@ class VideoCameraDevice final : public CameraDevice {
   std::vector<std::string> notes_;  ///< settings a device refused (describe())
 };
 
-/// The composite hardware driver's entry point: a VideoCameraDevice from the `camera.*` keys.
+/// A VideoCameraDevice from the `camera.*` keys (the hardware driver reaches it through
+/// make_camera_device, hardware.hpp).
 /// Throws InvalidArgument as CameraConfig::from_params and VideoCameraDevice's constructor.
-std::unique_ptr<CameraDevice> make_camera_device(const DriverParams& params);
+std::unique_ptr<CameraDevice> make_video_camera_device(const DriverParams& params);
 
 }  // namespace spg::drivers

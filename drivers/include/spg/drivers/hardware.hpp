@@ -24,10 +24,9 @@
 
 namespace spg::drivers {
 
-/// The camera hook: builds the camera from the driver parameters named `camera` and `camera_*`
-/// (passed unchanged), or returns nullptr when `camera` is absent or "none". Throws
-/// InvalidArgument for a bad camera parameter. Defined in drivers/src/hardware/camera_factory.cpp
-/// (the camera implementation plugs in there).
+/// The camera hook: builds the video camera (camera.hpp) from the driver parameters named
+/// `camera.*` (passed unchanged), or returns nullptr for `camera: none` or no camera key at all.
+/// Throws InvalidArgument for a bad camera parameter (drivers/src/hardware/camera_factory.cpp).
 std::unique_ptr<CameraDevice> make_camera_device(const DriverParams& camera_params);
 
 struct HardwareDevices {
@@ -69,7 +68,7 @@ class HardwareDriver final : public Driver {
 };
 
 /// Keys: `pressure_channels` (1 | 2), the Modbus keys (modbus.hpp, docs/hardware.md), `rig`
-/// (none | modbus), `camera` / `camera_*` (to make_camera_device). Throws InvalidArgument.
+/// (none | modbus), `camera` / `camera.*` (to make_camera_device). Throws InvalidArgument.
 std::unique_ptr<Driver> make_hardware_driver(const DriverParams& params);
 
 }  // namespace spg::drivers
