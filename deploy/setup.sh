@@ -22,6 +22,8 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libsqlite3-dev
   # tests and benchmarks; clang 14 with its sanitizer and libFuzzer runtimes (tests/fuzz)
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
+  # lint: the formatting check of the suite (tests/lint), clang-tidy for tests/lint/clang_tidy.sh
+  clang-format-14 clang-tidy-14
   # Python client package (built with setuptools, installed with pip in a test, no index),
   # the example, and plotting
   python3 python3-grpcio python3-protobuf python3-setuptools python3-wheel python3-pip gnuplot-nox
