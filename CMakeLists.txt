@@ -52,6 +52,7 @@ if(NOT SPG_FUZZ)
   find_package(CLI11 REQUIRED)
   find_package(spdlog REQUIRED)
   find_package(SQLite3 REQUIRED)
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of tokens, lease ids (server/access)
   # Debian's interpreter: python3-grpcio and python3-protobuf are installed for it.
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with Debian's grpcio")
   find_package(Python3 COMPONENTS Interpreter)

@@ -16,6 +16,8 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   # daemon and CLI support
   libyaml-cpp-dev libcli11-dev libspdlog-dev libsqlite3-dev
+  # security: libcrypto (token hashes, lease ids); the openssl CLI makes test certificates
+  libssl-dev openssl
   # tests and benchmarks; clang 14 with its sanitizer and libFuzzer runtimes (tests/fuzz)
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
   # Python example client and plotting

@@ -5,7 +5,9 @@
 #   api       gRPC handlers, request converters, the one exception -> status mapping
 #   telemetry the DDS publisher
 #   daemon    spgd: configuration, assembly, signals, main()
+#   access    roles, hashed tokens and the control lease (protobuf-free)
 add_subdirectory(domain)
+add_subdirectory(access)
 add_subdirectory(wire)
 add_subdirectory(storage)
 add_subdirectory(api)

@@ -29,6 +29,10 @@ const char* code_name(Code code) noexcept {
       return "UNAVAILABLE";
     case Code::kResourceExhausted:
       return "RESOURCE_EXHAUSTED";
+    case Code::kPermissionDenied:
+      return "PERMISSION_DENIED";
+    case Code::kUnauthenticated:
+      return "UNAUTHENTICATED";
   }
   return "UNKNOWN";
 }
@@ -52,6 +56,8 @@ Code code_of(const Error& e, bool deadline) {
   if (dynamic_cast<const FailedPrecondition*>(&e)) return Code::kFailedPrecondition;
   if (dynamic_cast<const Aborted*>(&e)) return Code::kAborted;
   if (dynamic_cast<const Unavailable*>(&e)) return Code::kUnavailable;
+  if (dynamic_cast<const Unauthenticated*>(&e)) return Code::kUnauthenticated;
+  if (dynamic_cast<const PermissionDenied*>(&e)) return Code::kPermissionDenied;
   if (dynamic_cast<const Cancelled*>(&e))
     return deadline ? Code::kDeadlineExceeded : Code::kCancelled;
   return Code::kInternal;

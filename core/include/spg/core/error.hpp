@@ -67,6 +67,18 @@ class Cancelled : public Error {
   using Error::Error;
 };
 
+/// The caller has no valid identity (no or a wrong token or certificate). -> UNAUTHENTICATED
+class Unauthenticated : public Error {
+ public:
+  using Error::Error;
+};
+/// The caller's role does not allow the call; the message names the role needed.
+/// -> PERMISSION_DENIED
+class PermissionDenied : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Mixin naming the request field at fault; thrown through the leaves below.
 class FieldTag {
  public:
@@ -124,6 +136,8 @@ enum class Code {
   kInternal = 13,
   kUnavailable = 14,
   kResourceExhausted = 8,
+  kPermissionDenied = 7,
+  kUnauthenticated = 16,
 };
 
 /// "INVALID_ARGUMENT", ... (the google.rpc.Code names).
