@@ -4,6 +4,7 @@ set(SPG_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/error.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/model.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/profile.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/lease.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/gripper.proto)
 
 add_library(spg_proto STATIC ${SPG_PROTO_FILES})

@@ -57,6 +57,7 @@ void GripperService::handle(Ctx* c, const v1::StopRequest&, v1::StopResponse* r)
 
 void GripperService::handle(Ctx*, const v1::GetStateRequest&, v1::GetStateResponse* r) {
   *r->mutable_state() = to_proto(ctl_.state());
+  *r->mutable_state()->mutable_lease() = access_.lease_state();
 }
 
 void GripperService::handle(Ctx*, const v1::GetInfoRequest&, v1::GetInfoResponse* r) {
@@ -116,6 +117,25 @@ void GripperService::handle(Ctx* c, const v1::DeleteProfileRequest& q, Empty*) {
 
 void GripperService::handle(Ctx* c, const v1::DeleteTemplateRequest& q, Empty*) {
   ctl_.delete_template(bounded("label", q.label()), call_context(c));
+}
+
+void GripperService::handle(Ctx* c, const v1::AcquireLeaseRequest&, v1::AcquireLeaseResponse* r) {
+  *r->mutable_lease() = to_proto(access_.leases().acquire(access_.identify(c).name));
+}
+
+void GripperService::handle(Ctx* c, const v1::RetainLeaseRequest& q, v1::RetainLeaseResponse* r) {
+  *r->mutable_lease() = to_proto(
+      access_.leases().retain(access_.identify(c).name, bounded("lease_id", q.lease_id())));
+}
+
+void GripperService::handle(Ctx* c, const v1::ReturnLeaseRequest& q, v1::ReturnLeaseResponse*) {
+  access_.leases().give_back(access_.identify(c).name, bounded("lease_id", q.lease_id()));
+}
+
+void GripperService::handle(Ctx* c, const v1::TakeLeaseRequest&, v1::TakeLeaseResponse* r) {
+  std::string previous;
+  *r->mutable_lease() = to_proto(access_.leases().take(access_.identify(c).name, &previous));
+  r->set_previous_holder(previous);
 }
 
 }  // namespace spg::api

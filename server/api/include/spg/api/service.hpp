@@ -5,12 +5,14 @@
 // is not UTF-8) are INVALID_ARGUMENT MALFORMED_REQUEST with the ErrorDetail trailer, not gRPC's
 // bare INTERNAL. serve() reads, calls the typed handle() overload (converts the request with
 // requests.hpp, calls the domain, converts the result) and writes the response, inside run_rpc()
-// (status.hpp), which maps every failure.
+// (status.hpp), which maps every failure. Before reading, serve() runs the one access check
+// (access.hpp: identity, the method's role, the lease) on the method's name.
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
 #include <cstddef>
 
+#include "spg/api/access.hpp"
 #include "spg/api/status.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/v1/gripper.grpc.pb.h"
@@ -22,15 +24,21 @@ namespace spg::api {
 
 class GripperService final : public v1::Gripper::StreamedUnaryService {
  public:
-  explicit GripperService(domain::Controller& controller) : ctl_(controller) {}
+  /// Open access (every caller the anonymous admin, no leases): in-process tests, the fuzzer.
+  explicit GripperService(domain::Controller& controller) : ctl_(controller), access_(open_) {}
+  /// access must outlive the service.
+  GripperService(domain::Controller& controller, const AccessControl& access)
+      : ctl_(controller), access_(access) {}
 
   template <class Req, class Resp>
   using Stream = grpc::ServerUnaryStreamer<Req, Resp>;
   using Ctx = grpc::ServerContext;
   using Empty = google::protobuf::Empty;
-  // What gRPC calls: read, handle, write (serve below).
-#define SPG_API_UNARY(Method, Req, Resp) \
-  grpc::Status Streamed##Method(Ctx* c, Stream<Req, Resp>* s) override { return serve(c, s); }
+  // What gRPC calls: check access, read, handle, write (serve below); method_of() names the
+  // method of each request type for the access check.
+#define SPG_API_UNARY(Method, Req, Resp)                                                       \
+  grpc::Status Streamed##Method(Ctx* c, Stream<Req, Resp>* s) override { return serve(c, s); } \
+  static constexpr const char* method_of(const Req*) { return #Method; }
   SPG_API_UNARY(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelResponse)
   SPG_API_UNARY(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessResponse)
   SPG_API_UNARY(Grasp, v1::GraspRequest, v1::GraspResponse)
@@ -50,6 +58,10 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
   SPG_API_UNARY(DeleteModel, v1::DeleteModelRequest, Empty)
   SPG_API_UNARY(DeleteProfile, v1::DeleteProfileRequest, Empty)
   SPG_API_UNARY(DeleteTemplate, v1::DeleteTemplateRequest, Empty)
+  SPG_API_UNARY(AcquireLease, v1::AcquireLeaseRequest, v1::AcquireLeaseResponse)
+  SPG_API_UNARY(RetainLease, v1::RetainLeaseRequest, v1::RetainLeaseResponse)
+  SPG_API_UNARY(ReturnLease, v1::ReturnLeaseRequest, v1::ReturnLeaseResponse)
+  SPG_API_UNARY(TakeLease, v1::TakeLeaseRequest, v1::TakeLeaseResponse)
 #undef SPG_API_UNARY
 
   /// One unary call on any stream with `bool Read(Req*)` (false: the bytes do not parse) and
@@ -88,8 +100,14 @@ class GripperService final : public v1::Gripper::StreamedUnaryService {
   void handle(Ctx* c, const v1::DeleteModelRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteProfileRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteTemplateRequest& q, Empty* r);
+  void handle(Ctx* c, const v1::AcquireLeaseRequest& q, v1::AcquireLeaseResponse* r);
+  void handle(Ctx* c, const v1::RetainLeaseRequest& q, v1::RetainLeaseResponse* r);
+  void handle(Ctx* c, const v1::ReturnLeaseRequest& q, v1::ReturnLeaseResponse* r);
+  void handle(Ctx* c, const v1::TakeLeaseRequest& q, v1::TakeLeaseResponse* r);
 
   domain::Controller& ctl_;
+  AccessControl open_;
+  const AccessControl& access_;
   std::atomic<std::size_t> in_flight_{0};
 };
 
@@ -104,6 +122,7 @@ grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
   } counted(in_flight_);
   Resp response;
   const grpc::Status status = run_rpc(ctx, [&] {
+    access_.authorize(ctx, method_of(static_cast<const Req*>(nullptr)));
     Req request;
     if (!stream->Read(&request)) throw_malformed(Req::default_instance().GetTypeName());
     handle(ctx, request, &response);
