@@ -2,13 +2,15 @@
 # driver, domain, gRPC and telemetry) so that tests run the daemon in-process.
 add_library(spg_server STATIC
   src/config.cpp
+  src/config_security.cpp
+  src/security.cpp
   src/telemetry_sink.cpp
   src/daemon.cpp)
 add_library(spg::server ALIAS spg_server)
 target_include_directories(spg_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(spg_server
-  PUBLIC spg_domain spg_api spg_storage spg_drivers
+  PUBLIC spg_domain spg_api spg_access spg_storage spg_drivers
   PRIVATE spg_warnings spg_telemetry gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp
           spdlog::spdlog Threads::Threads)
 

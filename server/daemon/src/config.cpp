@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "config_security.hpp"
+
 namespace spg::server {
 namespace {
 
@@ -134,7 +136,7 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw ConfigError("(document)", "must be a mapping of keys");
   reject_unknown(root, "", {"listen", "gripper_id", "storage", "driver", "safety", "sensing",
-                            "telemetry", "log"});
+                            "telemetry", "log", "tls", "auth", "leases", "insecure"});
 
   cfg.listen = scalar<std::string>(root, "", "listen", cfg.listen);
   check_listen(cfg.listen);
@@ -199,6 +201,7 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
   static const std::set<std::string> levels{"trace", "debug", "info", "warn", "error", "off"};
   if (levels.count(cfg.log_level) == 0)
     throw ConfigError("log.level", "must be trace, debug, info, warn, error or off");
+  parse_security(root, base_dir, cfg);  // after listen: plaintext only on loopback
   return cfg;
 }
 

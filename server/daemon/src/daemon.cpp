@@ -11,6 +11,9 @@
 #include <sstream>
 #include <thread>
 
+#include "security.hpp"
+#include "spg/access/lease.hpp"
+#include "spg/api/access.hpp"
 #include "spg/api/service.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/core/error.hpp"
@@ -71,6 +74,8 @@ struct Daemon::Impl {
   std::unique_ptr<telemetry::Publisher> publisher;
   std::unique_ptr<TelemetrySink> sink;
   std::unique_ptr<domain::Controller> controller;
+  std::unique_ptr<access::LeaseManager> leases;
+  std::unique_ptr<api::AccessControl> access;
   std::unique_ptr<api::GripperService> service;
   std::unique_ptr<grpc::Server> server;
   std::string address;
@@ -82,7 +87,7 @@ struct Daemon::Impl {
   }
 };
 
-Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
+Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.config = std::move(config);
   const DaemonConfig& cfg = d.config;
@@ -91,6 +96,9 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   } catch (const InvalidArgument& e) {
     throw ConfigError(e.reason() == "UNKNOWN_DRIVER" ? "driver.kind" : "driver", e.what());
   }
+  const auto credentials = server_credentials(cfg);
+  api::AccessSettings access = access_settings(cfg);
+  log_security(cfg, access);
   d.storage = std::make_unique<storage::Storage>(cfg.storage_path);
   seed(*d.storage, cfg);
   if (const int n = d.storage->close_interrupted_operations())
@@ -128,11 +136,16 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   d.controller->vent_now();
   if (d.publisher) d.publisher->start();
 
-  d.service = std::make_unique<api::GripperService>(*d.controller);
+  if (cfg.leases.enabled)
+    d.leases = std::make_unique<access::LeaseManager>(
+        std::chrono::milliseconds(static_cast<std::int64_t>(cfg.leases.timeout_s * 1000.0)),
+        std::move(hooks.lease_clock));
+  d.access = std::make_unique<api::AccessControl>(std::move(access), d.leases.get());
+  d.service = std::make_unique<api::GripperService>(*d.controller, *d.access);
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
-  builder.AddListeningPort(cfg.listen, grpc::InsecureServerCredentials(), &d.port);
+  builder.AddListeningPort(cfg.listen, credentials, &d.port);
   builder.RegisterService(d.service.get());
   d.server = builder.BuildAndStart();
   if (!d.server || d.port == 0) {

@@ -31,6 +31,30 @@ struct TelemetryConfig {
   bool ros2 = false;  ///< also the ROS 2-shaped topics (docs/ros2.md)
 };
 
+/// gRPC transport security (docs/security.md). cert empty: plaintext, allowed only on loopback
+/// unless `insecure: true`.
+struct TlsConfig {
+  std::string cert;       ///< server certificate chain (PEM), resolved
+  std::string key;        ///< its private key (PEM), resolved
+  std::string client_ca;  ///< CA of client certificates (PEM): verify client certificates
+  bool require_client_cert = false;  ///< mutual TLS: refuse a handshake without one
+  bool enabled() const noexcept { return !cert.empty(); }
+};
+
+/// Identities and roles (docs/security.md).
+struct AuthConfig {
+  std::string token_file;  ///< NAME ROLE sha256:HEX lines, resolved; empty: no tokens
+  std::map<std::string, std::string> identities;  ///< certificate CN/SAN -> role
+  /// Role of a caller without identity; empty: "admin" when no token file and no client_ca are
+  /// configured (the loopback Quick start), else "none".
+  std::string anonymous_role;
+};
+
+struct LeaseConfig {
+  bool enabled = false;
+  double timeout_s = 10.0;  ///< a lease not retained within this expires
+};
+
 struct DaemonConfig {
   std::string listen = "127.0.0.1:50051";
   std::string gripper_id = "spg-1";
@@ -45,7 +69,15 @@ struct DaemonConfig {
   std::string log_level = "info";
   /// Optional compression-test table imported as templates on first start (empty: built-in).
   std::string templates_path;
+  TlsConfig tls;
+  AuthConfig auth;
+  LeaseConfig leases;
+  /// Plaintext on a non-loopback address, explicitly accepted (logged loudly at start).
+  bool insecure = false;
 };
+
+/// True for 127.0.0.0/8, ::1 and localhost (the host part of a HOST:PORT listen address).
+bool is_loopback_listen(const std::string& listen);
 
 /// Parses YAML text. Relative paths are resolved against base_dir. Throws ConfigError.
 DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_dir = ".");

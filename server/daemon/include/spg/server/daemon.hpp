@@ -2,6 +2,7 @@
 // spgd assembled: storage, driver, controller, gRPC server (with health and reflection) and the
 // DDS telemetry. Used by main() and by the in-process tests.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -9,13 +10,20 @@
 
 namespace spg::server {
 
+/// What tests inject into an in-process daemon.
+struct DaemonHooks {
+  /// Monotonic clock of the control lease (empty: std::chrono::steady_clock).
+  std::function<std::chrono::steady_clock::time_point()> lease_clock;
+};
+
 class Daemon {
  public:
   /// Opens the storage (seeding it on first start), builds, configures and activates the driver,
   /// starts telemetry (failures are logged, not fatal) and the gRPC server. Throws ConfigError
   /// for driver parameters the driver refuses (before the storage is opened) and spg::Error
   /// (Unavailable) for storage, driver or listen failures.
-  explicit Daemon(DaemonConfig config);
+  /// TLS files and the token file are read before the storage is opened (ConfigError).
+  explicit Daemon(DaemonConfig config, DaemonHooks hooks = {});
   ~Daemon();  ///< shuts down if still running
   Daemon(const Daemon&) = delete;
   Daemon& operator=(const Daemon&) = delete;
