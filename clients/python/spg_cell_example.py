@@ -6,6 +6,10 @@ PYTHONPATH, or pass --stubs DIR; the build writes them to <build>/clients/python
 
     spg_cell_example.py --address 127.0.0.1:50051 --force 1.0 [--closed-loop]
 
+Security (docs/security.md): --ca CA.pem for TLS, --cert/--key for mutual TLS, --token-file for a
+bearer token, --lease to hold the control lease for the run (retained on a thread, returned at
+the end).
+
 Prints the profile, the classification and the grasp, and as its last line
 `RESULT {...}` (JSON) for scripts. Exit status 0 on success, 1 when a call fails (the status code
 name, the reason and the message on stderr).
@@ -14,6 +18,7 @@ import argparse
 import json
 import math
 import sys
+import threading
 
 
 def parse_args():
@@ -25,7 +30,57 @@ def parse_args():
     p.add_argument("--timeout", type=float, default=120.0, help="deadline of each call, s")
     p.add_argument("--no-release", action="store_true", help="keep holding after the grasp")
     p.add_argument("--stubs", default="", help="directory of the generated spg/v1 modules")
+    p.add_argument("--ca", default="", help="TLS: PEM file of the CA of spgd's certificate")
+    p.add_argument("--cert", default="", help="mutual TLS: this client's certificate (PEM)")
+    p.add_argument("--key", default="", help="mutual TLS: this client's private key (PEM)")
+    p.add_argument("--token-file", default="", help="file holding a bearer token")
+    p.add_argument("--lease", action="store_true", help="acquire the control lease for the run")
     return p.parse_args()
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def open_channel(args, grpc):
+    if not (args.ca or args.cert):
+        return grpc.insecure_channel(args.address)
+    creds = grpc.ssl_channel_credentials(
+        root_certificates=read_bytes(args.ca) if args.ca else None,
+        private_key=read_bytes(args.key) if args.key else None,
+        certificate_chain=read_bytes(args.cert) if args.cert else None)
+    return grpc.secure_channel(args.address, creds)
+
+
+class Lease:
+    """Holds the lease: retains it at a third of its timeout until stopped, then returns it."""
+
+    def __init__(self, stub, pb2, metadata, timeout):
+        self.stub, self.pb2, self.metadata = stub, pb2, metadata
+        self.lease = stub.AcquireLease(pb2.AcquireLeaseRequest(), metadata=metadata,
+                                       timeout=timeout).lease
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self._retain, daemon=True)
+        self.thread.start()
+
+    def _retain(self):
+        period = max(self.lease.timeout_ms / 3000.0, 0.01)
+        while not self.stopping.wait(period):
+            try:
+                self.stub.RetainLease(self.pb2.RetainLeaseRequest(lease_id=self.lease.id),
+                                      metadata=self.metadata, timeout=period * 2)
+            except Exception:  # lost: the next motion says why
+                return
+
+    def close(self):
+        self.stopping.set()
+        self.thread.join()
+        try:
+            self.stub.ReturnLease(self.pb2.ReturnLeaseRequest(lease_id=self.lease.id),
+                                  metadata=self.metadata, timeout=10)
+        except Exception:
+            pass
 
 
 def fmt(value, digits=3):
@@ -51,17 +106,25 @@ def main():
     import grpc
     from spg.v1 import gripper_pb2, gripper_pb2_grpc
 
-    channel = grpc.insecure_channel(args.address)
+    channel = open_channel(args, grpc)
     stub = gripper_pb2_grpc.GripperStub(channel)
+    md = []
+    if args.token_file:  # sent by hand: grpc refuses call credentials on a plaintext channel
+        md.append(("authorization", "Bearer " + read_bytes(args.token_file).decode().strip()))
+    lease = None
     try:
-        info = stub.GetInfo(gripper_pb2.GetInfoRequest(), timeout=args.timeout)
+        info = stub.GetInfo(gripper_pb2.GetInfoRequest(), metadata=md, timeout=args.timeout)
         print(f"spgd {info.daemon_version} ({info.api_version}), gripper {info.gripper_id}, "
               f"driver {info.driver_kind}")
+        if args.lease:
+            lease = Lease(stub, gripper_pb2, md, args.timeout)
+            md = md + [("spg-lease", lease.lease.id)]
+            print(f"lease held by {lease.lease.holder}")
 
         request = gripper_pb2.SenseStiffnessRequest()
         if args.pressures:
             request.pressures_kpa.extend(float(x) for x in args.pressures.split(","))
-        profile = stub.SenseStiffness(request, timeout=args.timeout).profile
+        profile = stub.SenseStiffness(request, metadata=md, timeout=args.timeout).profile
         print(f"profile {profile.id}: gap {fmt(profile.gap_mm)} mm, "
               f"object width {fmt(profile.object_width_mm)} mm")
         print(f"{'kPa':>6} {'deflection':>10} {'deformation':>11} {'force_N':>8} {'k_N/mm':>7}")
@@ -76,7 +139,7 @@ def main():
         grasp = stub.Grasp(gripper_pb2.GraspRequest(target_force_n=args.force,
                                                     profile_id=profile.id,
                                                     closed_loop=args.closed_loop),
-                           timeout=args.timeout)
+                           metadata=md, timeout=args.timeout)
         outcome = gripper_pb2.GraspOutcome.Name(grasp.outcome)
         print(f"grasp to {args.force} N: plan {fmt(grasp.plan.pressure_kpa, 2)} kPa "
               f"(predicted {fmt(grasp.plan.predicted_force_n)} N, "
@@ -84,7 +147,7 @@ def main():
               f"{fmt(grasp.applied_pressure_kpa, 2)} kPa, measured {fmt(grasp.measured_force_n)} N, "
               f"{fmt(grasp.measured_deformation_mm)} mm")
         if not args.no_release:
-            stub.Release(gripper_pb2.ReleaseRequest(), timeout=args.timeout)
+            stub.Release(gripper_pb2.ReleaseRequest(), metadata=md, timeout=args.timeout)
             print("released")
     except grpc.RpcError as err:
         reason = error_reason(err)
@@ -92,6 +155,8 @@ def main():
               file=sys.stderr)
         return 1
     finally:
+        if lease:
+            lease.close()
         channel.close()
 
     result = {

@@ -5,7 +5,8 @@ if(NOT TARGET spg_client)
 endif()
 add_library(spgctl_lib STATIC
   app.cpp output.cpp format.cpp plot.cpp
-  cmd_system.cpp cmd_model.cpp cmd_sense.cpp cmd_grasp.cpp cmd_templates.cpp cmd_plot.cpp)
+  cmd_system.cpp cmd_model.cpp cmd_sense.cpp cmd_grasp.cpp cmd_templates.cpp cmd_plot.cpp
+  cmd_lease.cpp)
 target_include_directories(spgctl_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spgctl_lib PUBLIC spg_client CLI11::CLI11 PRIVATE spg_warnings)
 

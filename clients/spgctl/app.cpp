@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "output.hpp"
@@ -13,9 +14,15 @@ const client::Client& Context::client() {
     client::ClientOptions options;
     options.address = global.address;
     options.timeout = std::chrono::milliseconds(std::llround(global.timeout_s * 1000.0));
+    options.ca_file = global.ca_file;
+    options.cert_file = global.cert_file;
+    options.key_file = global.key_file;
+    if (!global.token_file.empty()) options.token = client::read_token_file(global.token_file);
+    if (global.lease != "auto") options.lease_id = global.lease;
     client_ = std::make_unique<client::Client>(options);
+    if (global.lease == "auto") keeper_ = std::make_unique<client::LeaseKeeper>(*client_);
   }
-  return *client_;
+  return keeper_ ? keeper_->client() : *client_;
 }
 
 void Context::print(const google::protobuf::Message& message, const std::function<void()>& human) {
@@ -51,6 +58,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       ->capture_default_str();
   app.add_flag("--json", ctx.global.json,
                "print the response as proto3 JSON (proto field names, defaults included)");
+  app.add_option("--ca", ctx.global.ca_file,
+                 "TLS: PEM file of the CA that signed spgd's certificate");
+  app.add_option("--cert", ctx.global.cert_file, "mutual TLS: this client's certificate (PEM)");
+  app.add_option("--key", ctx.global.key_file, "mutual TLS: this client's private key (PEM)");
+  app.add_option("--token-file", ctx.global.token_file, "file holding a bearer token");
+  app.add_option("--lease", ctx.global.lease,
+                 "lease id for motions and model changes; 'auto': acquire it for this command, "
+                 "retain it while it runs, return it after");
 
   add_system_commands(app, ctx);
   add_model_commands(app, ctx);
@@ -58,10 +73,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_grasp_commands(app, ctx);
   add_template_commands(app, ctx);
   add_plot_commands(app, ctx);
+  add_lease_commands(app, ctx);
 
   // Name an unknown subcommand (CLI11 would only say that one is required).
   for (size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--address" || args[i] == "--timeout") {
+    static const std::set<std::string> with_value{"--address", "--timeout",    "--ca",   "--cert",
+                                                  "--key",     "--token-file", "--lease"};
+    if (with_value.count(args[i]) != 0) {
       ++i;
       continue;
     }

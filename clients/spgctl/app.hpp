@@ -36,13 +36,17 @@ struct GlobalOptions {
   std::string address = "127.0.0.1:50051";
   double timeout_s = 60.0;
   bool json = false;
+  std::string ca_file;    ///< TLS: the CA of spgd's certificate
+  std::string cert_file;  ///< mutual TLS: this client's certificate and key
+  std::string key_file;
+  std::string token_file;  ///< bearer token, read from this file (never from the command line)
+  std::string lease;       ///< lease id sent with each call; "auto": acquire, keep, return
 };
 
 /// What a subcommand's action gets: the options, the streams and a client built on demand.
 class Context {
  public:
-  Context(std::ostream& out_stream, std::ostream& err_stream)
-      : out(out_stream), err(err_stream) {}
+  Context(std::ostream& out_stream, std::ostream& err_stream) : out(out_stream), err(err_stream) {}
   GlobalOptions global;
   std::ostream& out;
   std::ostream& err;
@@ -52,6 +56,7 @@ class Context {
 
  private:
   std::unique_ptr<client::Client> client_;
+  std::unique_ptr<client::LeaseKeeper> keeper_;  ///< --lease auto; destroyed first
 };
 
 /// Each registers its subcommands; the actions run after parsing, inside run().
@@ -61,6 +66,7 @@ void add_sense_commands(CLI::App& app, Context& ctx);     // sense, profiles
 void add_grasp_commands(CLI::App& app, Context& ctx);     // grasp
 void add_template_commands(CLI::App& app, Context& ctx);  // templates
 void add_plot_commands(CLI::App& app, Context& ctx);      // plot
+void add_lease_commands(CLI::App& app, Context& ctx);     // lease
 
 /// Parses argv, runs the chosen subcommand, returns the exit status.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

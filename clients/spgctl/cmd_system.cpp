@@ -43,6 +43,13 @@ void print_state(std::ostream& out, const v1::GripperState& s) {
   f.add("latest_profile", s.latest_profile_id().empty() ? "-" : s.latest_profile_id());
   f.add("driver_state", s.driver_state());
   if (!s.last_error().empty()) f.add("last_error", s.last_error());
+  if (s.lease().enabled())
+    f.add("lease",
+          s.lease().holder().empty()
+              ? "free"
+              : s.lease().holder() + (s.lease().expired()
+                                          ? "  (expired)"
+                                          : "  until " + time_text(s.lease().expire_time())));
   f.add("time", time_text(s.time()));
   f.print(out);
 }

@@ -2,6 +2,11 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <condition_variable>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
 #include <utility>
 
 #include "spg/v1/gripper.grpc.pb.h"
@@ -64,11 +69,35 @@ struct Client::Impl {
 
 namespace {
 
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::shared_ptr<grpc::ChannelCredentials> credentials(const ClientOptions& o) {
+  if (!o.tls()) return grpc::InsecureChannelCredentials();
+  grpc::SslCredentialsOptions ssl;
+  if (!o.ca_file.empty()) ssl.pem_root_certs = read_file(o.ca_file);
+  if (o.cert_file.empty() != o.key_file.empty())
+    throw std::runtime_error("a client certificate needs its key (--cert and --key together)");
+  if (!o.cert_file.empty()) {
+    ssl.pem_cert_chain = read_file(o.cert_file);
+    ssl.pem_private_key = read_file(o.key_file);
+  }
+  return grpc::SslCredentials(ssl);
+}
+
 template <class Response, class Request, class Method>
 Response invoke(v1::Gripper::Stub& stub, Method method, const Request& request,
-                std::chrono::milliseconds timeout) {
+                const ClientOptions& options) {
   grpc::ClientContext context;
-  context.set_deadline(std::chrono::system_clock::now() + timeout);
+  context.set_deadline(std::chrono::system_clock::now() + options.timeout);
+  // Added by hand, not as call credentials: those are refused on a plaintext loopback channel.
+  if (!options.token.empty()) context.AddMetadata("authorization", "Bearer " + options.token);
+  if (!options.lease_id.empty()) context.AddMetadata("spg-lease", options.lease_id);
   Response response;
   const grpc::Status status = (stub.*method)(&context, request, &response);
   if (!status.ok()) {
@@ -80,11 +109,11 @@ Response invoke(v1::Gripper::Stub& stub, Method method, const Request& request,
 }  // namespace
 
 #define SPG_CALL(Response, Method, request) \
-  invoke<v1::Response>(*impl_->stub, &v1::Gripper::Stub::Method, request, options_.timeout)
+  invoke<v1::Response>(*impl_->stub, &v1::Gripper::Stub::Method, request, options_)
 
 Client::Client(ClientOptions options)
     : options_(std::move(options)), impl_(std::make_shared<Impl>()) {
-  impl_->channel = grpc::CreateChannel(options_.address, grpc::InsecureChannelCredentials());
+  impl_->channel = grpc::CreateChannel(options_.address, credentials(options_));
   impl_->stub = v1::Gripper::NewStub(impl_->channel);
 }
 
@@ -97,6 +126,12 @@ Client& Client::operator=(Client&&) noexcept = default;
 Client Client::with_timeout(std::chrono::milliseconds timeout) const {
   Client copy(*this);
   copy.options_.timeout = timeout;
+  return copy;
+}
+
+Client Client::with_lease(std::string lease_id) const {
+  Client copy(*this);
+  copy.options_.lease_id = std::move(lease_id);
   return copy;
 }
 
@@ -163,6 +198,74 @@ v1::ListOperationsResponse Client::list_operations(unsigned limit) const {
   return SPG_CALL(ListOperationsResponse, ListOperations, request);
 }
 
+v1::Lease Client::acquire_lease() const {
+  return SPG_CALL(AcquireLeaseResponse, AcquireLease, v1::AcquireLeaseRequest{}).lease();
+}
+v1::Lease Client::retain_lease(const std::string& lease_id) const {
+  v1::RetainLeaseRequest request;
+  request.set_lease_id(lease_id);
+  return SPG_CALL(RetainLeaseResponse, RetainLease, request).lease();
+}
+void Client::return_lease(const std::string& lease_id) const {
+  v1::ReturnLeaseRequest request;
+  request.set_lease_id(lease_id);
+  SPG_CALL(ReturnLeaseResponse, ReturnLease, request);
+}
+v1::TakeLeaseResponse Client::take_lease() const {
+  return SPG_CALL(TakeLeaseResponse, TakeLease, v1::TakeLeaseRequest{});
+}
+
 #undef SPG_CALL
+
+std::string read_token_file(const std::string& path) {
+  std::string token = read_file(path);
+  const auto first = token.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) throw std::runtime_error("the token file " + path + " is empty");
+  token.erase(0, first);
+  token.erase(token.find_last_not_of(" \t\r\n") + 1);
+  return token;
+}
+
+struct LeaseKeeper::State {
+  Client client;
+  v1::Lease lease;
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool stopping = false;
+  std::thread thread;
+};
+
+LeaseKeeper::LeaseKeeper(const Client& client) {
+  const v1::Lease lease = client.acquire_lease();
+  state_.reset(new State{client.with_lease(lease.id()), lease, {}, {}, false, {}});
+  State* s = state_.get();
+  const auto period = std::chrono::milliseconds(std::max<std::uint32_t>(lease.timeout_ms() / 3, 1));
+  s->thread = std::thread([s, period] {
+    std::unique_lock<std::mutex> lock(s->mutex);
+    while (!s->wake.wait_for(lock, period, [s] { return s->stopping; })) {
+      try {
+        s->client.retain_lease(s->lease.id());
+      } catch (const RpcError&) {  // lost (expired, taken): the next motion says so
+        return;
+      }
+    }
+  });
+}
+
+LeaseKeeper::~LeaseKeeper() {
+  {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->stopping = true;
+  }
+  state_->wake.notify_all();
+  state_->thread.join();
+  try {
+    state_->client.return_lease(state_->lease.id());
+  } catch (const RpcError&) {  // already expired or taken: nothing to give back
+  }
+}
+
+const Client& LeaseKeeper::client() const { return state_->client; }
+const v1::Lease& LeaseKeeper::lease() const noexcept { return state_->lease; }
 
 }  // namespace spg::client

@@ -15,6 +15,8 @@
 
 namespace spg::client {
 
+class Client;
+
 /// Name of a canonical status code as google/rpc/code.proto spells it ("OUT_OF_RANGE").
 const char* status_code_name(grpc::StatusCode code);
 
@@ -43,9 +45,20 @@ class RpcError : public std::runtime_error {
 std::string describe(const RpcError& error);
 
 struct ClientOptions {
-  std::string address = "127.0.0.1:50051";  ///< host:port of spgd
+  std::string address = "127.0.0.1:50051";   ///< host:port of spgd
   std::chrono::milliseconds timeout{60000};  ///< deadline of every call, from its start
+  /// TLS when any of these is set: the CA that signed spgd's certificate (PEM file; empty: the
+  /// system's roots), and this client's certificate and key for mutual TLS.
+  std::string ca_file;
+  std::string cert_file;
+  std::string key_file;
+  std::string token;     ///< bearer token sent as `authorization: Bearer ...` (empty: none)
+  std::string lease_id;  ///< sent as `spg-lease` (empty: none)
+  bool tls() const noexcept { return !ca_file.empty() || !cert_file.empty(); }
 };
+
+/// Reads a token file (the token, surrounding white space removed). Throws std::runtime_error.
+std::string read_token_file(const std::string& path);
 
 class Client {
  public:
@@ -59,6 +72,8 @@ class Client {
   const ClientOptions& options() const noexcept { return options_; }
   /// A client on the same channel whose calls use another deadline.
   Client with_timeout(std::chrono::milliseconds timeout) const;
+  /// A client on the same channel whose calls carry this lease id.
+  Client with_lease(std::string lease_id) const;
   /// Waits (at most the timeout) until the channel is connected; false if it never was.
   bool wait_connected() const;
 
@@ -83,10 +98,31 @@ class Client {
   v1::ImportTemplateResponse import_template(const v1::ImportTemplateRequest& request) const;
   v1::ListOperationsResponse list_operations(unsigned limit = 0) const;
 
+  v1::Lease acquire_lease() const;
+  v1::Lease retain_lease(const std::string& lease_id) const;
+  void return_lease(const std::string& lease_id) const;
+  v1::TakeLeaseResponse take_lease() const;
+
  private:
   struct Impl;
   ClientOptions options_;
   std::shared_ptr<Impl> impl_;  ///< shared by copies: one channel
+};
+
+/// Holds the lease for its lifetime: acquires it (RpcError if held), retains it on a thread at
+/// a third of its timeout, returns it on destruction. client() carries the lease id.
+class LeaseKeeper {
+ public:
+  explicit LeaseKeeper(const Client& client);
+  ~LeaseKeeper();
+  LeaseKeeper(const LeaseKeeper&) = delete;
+  LeaseKeeper& operator=(const LeaseKeeper&) = delete;
+  const Client& client() const;
+  const v1::Lease& lease() const noexcept;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace spg::client
