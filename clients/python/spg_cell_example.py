@@ -104,7 +104,7 @@ def main():
     if args.stubs:
         sys.path.insert(0, args.stubs)
     import grpc
-    from spg.v1 import gripper_pb2, gripper_pb2_grpc
+    from spg.v1 import gripper_pb2, gripper_pb2_grpc, lease_pb2
 
     channel = open_channel(args, grpc)
     stub = gripper_pb2_grpc.GripperStub(channel)
@@ -117,7 +117,7 @@ def main():
         print(f"spgd {info.daemon_version} ({info.api_version}), gripper {info.gripper_id}, "
               f"driver {info.driver_kind}")
         if args.lease:
-            lease = Lease(stub, gripper_pb2, md, args.timeout)
+            lease = Lease(stub, lease_pb2, md, args.timeout)
             md = md + [("spg-lease", lease.lease.id)]
             print(f"lease held by {lease.lease.holder}")
 

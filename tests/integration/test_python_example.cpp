@@ -57,5 +57,53 @@ TEST(PythonExample, SensesAndGraspsByForce) {
   EXPECT_EQ(bad.err.rfind("OUT_OF_RANGE: ", 0), 0u) << bad.err;
 }
 
+// The same example over mutual TLS with the certificates of deploy/make-test-certs.sh, leases on:
+// with --lease it holds the lease for its motions; without, the sweep is refused; a bearer token
+// (--token-file) is the identity even on a certificate of a lower role.
+TEST(PythonExample, OverMutualTlsWithTheLease) {
+  TempDir dir("spg-python-tls");
+  const auto pki = dir.path() / "pki";
+  const auto certs = run_process(
+      {"/bin/bash", (source_dir() / "deploy/make-test-certs.sh").string(), pki.string()},
+      dir.path(), std::chrono::seconds(60));
+  ASSERT_EQ(certs.exit_code, 0) << certs.out << certs.err;
+  auto options = DaemonOptions::for_object("slim");
+  const std::string p = pki.string() + "/";
+  options.extra_yaml = "tls: {cert: " + p + "server.crt, key: " + p +
+                       "server.key, client_ca: " + p + "ca.crt, require_client_cert: true}\n" +
+                       "auth: {token_file: " + p +
+                       "tokens.txt, identities: {operator-1: operator, observer-1: observer}}\n" +
+                       "leases: {enabled: true, timeout_s: 5}\n";
+  Daemon daemon(dir.path(), options);
+  const auto run = [&](const std::string& who, bool lease, const std::string& token) {
+    std::vector<std::string> argv{
+        SPG_TEST_PYTHON, (source_dir() / "clients/python/spg_cell_example.py").string(),
+        "--address",     daemon.address(),
+        "--force",       "0.6",
+        "--pressures",   "0,20,40,60,80,100",
+        "--stubs",       SPG_TEST_PYTHON_STUBS,
+        "--ca",          p + "ca.crt",
+        "--cert",        p + who + ".crt",
+        "--key",         p + who + ".key"};
+    if (lease) argv.push_back("--lease");
+    if (!token.empty()) argv.insert(argv.end(), {"--token-file", p + token + ".token"});
+    return run_process(argv, dir.path(), std::chrono::seconds(180));
+  };
+  const auto held = run("operator-1", true, "");
+  ASSERT_EQ(held.exit_code, 0) << held.out << held.err;
+  EXPECT_NE(held.out.find("lease held by operator-1"), std::string::npos) << held.out;
+  EXPECT_NE(held.out.find("RESULT "), std::string::npos) << held.out;
+
+  const auto without = run("operator-1", false, "");
+  EXPECT_EQ(without.exit_code, 1) << without.out << without.err;
+  EXPECT_EQ(without.err.rfind("FAILED_PRECONDITION: LEASE_REQUIRED: ", 0), 0u) << without.err;
+
+  const auto observer = run("observer-1", true, "");
+  EXPECT_EQ(observer.exit_code, 1);
+  EXPECT_EQ(observer.err.rfind("PERMISSION_DENIED: ROLE_REQUIRED: ", 0), 0u) << observer.err;
+  const auto by_token = run("observer-1", true, "operator-1");
+  EXPECT_EQ(by_token.exit_code, 0) << by_token.out << by_token.err;
+}
+
 }  // namespace
 }  // namespace spg::test

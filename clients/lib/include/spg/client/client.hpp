@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "spg/v1/error.pb.h"
 #include "spg/v1/gripper.pb.h"
@@ -45,8 +46,12 @@ class RpcError : public std::runtime_error {
 std::string describe(const RpcError& error);
 
 struct ClientOptions {
-  std::string address = "127.0.0.1:50051";   ///< host:port of spgd
-  std::chrono::milliseconds timeout{60000};  ///< deadline of every call, from its start
+  /// `{address, timeout}` as before the security options existed.
+  ClientOptions(std::string address_ = "127.0.0.1:50051",
+                std::chrono::milliseconds timeout_ = std::chrono::milliseconds(60000))
+      : address(std::move(address_)), timeout(timeout_) {}
+  std::string address;                ///< host:port of spgd
+  std::chrono::milliseconds timeout;  ///< deadline of every call, from its start
   /// TLS when any of these is set: the CA that signed spgd's certificate (PEM file; empty: the
   /// system's roots), and this client's certificate and key for mutual TLS.
   std::string ca_file;
