@@ -51,6 +51,7 @@ find_package(Protobuf REQUIRED)         # module mode: Debian 12's CONFIG files 
 find_package(gRPC CONFIG REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of tokens, lease ids (server/access)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)  # the hardware driver's Modbus devices
 if(NOT SPG_FUZZ)
@@ -69,7 +70,7 @@ if(SPG_FUZZ)
   # on the libraries below the daemon: no DDS, daemon or clients). fuzz_requests first: tests/fuzz
   # collects every target into `spg_fuzz`.
   add_subdirectory(proto/spg/v1)
-  foreach(part domain wire storage api)
+  foreach(part domain wire storage access api)
     add_subdirectory(server/${part})
   endforeach()
   add_subdirectory(tests/fuzz_requests)

@@ -7,6 +7,10 @@ or install it (python3 -m pip install --no-build-isolation --no-index clients/py
 
     spg_cell_example.py --address 127.0.0.1:50051 --force 1.0 [--closed-loop] [--progress]
 
+Security (docs/security.md): --ca CA.pem for TLS, --cert/--key for mutual TLS, --token-file for a
+bearer token, --lease to hold the control lease for the run (retained on a thread, returned at
+the end).
+
 Prints the profile, the classification and the grasp, and as its last line
 `RESULT {...}` (JSON; NaN written as "NaN", as every spg JSON output) for scripts. Exit status 0
 on success, 1 when a call fails (the status code name, the reason and the message on stderr).
@@ -15,6 +19,7 @@ import argparse
 import json
 import math
 import sys
+import threading
 
 
 def parse_args():
@@ -27,7 +32,57 @@ def parse_args():
     p.add_argument("--no-release", action="store_true", help="keep holding after the grasp")
     p.add_argument("--progress", action="store_true", help="print each step as it happens")
     p.add_argument("--stubs", default="", help="directory of the spg_client package")
+    p.add_argument("--ca", default="", help="TLS: PEM file of the CA of spgd's certificate")
+    p.add_argument("--cert", default="", help="mutual TLS: this client's certificate (PEM)")
+    p.add_argument("--key", default="", help="mutual TLS: this client's private key (PEM)")
+    p.add_argument("--token-file", default="", help="file holding a bearer token")
+    p.add_argument("--lease", action="store_true", help="acquire the control lease for the run")
     return p.parse_args()
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def open_channel(args, grpc):
+    if not (args.ca or args.cert):
+        return grpc.insecure_channel(args.address)
+    creds = grpc.ssl_channel_credentials(
+        root_certificates=read_bytes(args.ca) if args.ca else None,
+        private_key=read_bytes(args.key) if args.key else None,
+        certificate_chain=read_bytes(args.cert) if args.cert else None)
+    return grpc.secure_channel(args.address, creds)
+
+
+class Lease:
+    """Holds the lease: retains it at a third of its timeout until stopped, then returns it."""
+
+    def __init__(self, stub, pb2, metadata, timeout):
+        self.stub, self.pb2, self.metadata = stub, pb2, metadata
+        self.lease = stub.AcquireLease(pb2.AcquireLeaseRequest(), metadata=metadata,
+                                       timeout=timeout).lease
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self._retain, daemon=True)
+        self.thread.start()
+
+    def _retain(self):
+        period = max(self.lease.timeout_ms / 3000.0, 0.01)
+        while not self.stopping.wait(period):
+            try:
+                self.stub.RetainLease(self.pb2.RetainLeaseRequest(lease_id=self.lease.id),
+                                      metadata=self.metadata, timeout=period * 2)
+            except Exception:  # lost: the next motion says why
+                return
+
+    def close(self):
+        self.stopping.set()
+        self.thread.join()
+        try:
+            self.stub.ReturnLease(self.pb2.ReturnLeaseRequest(lease_id=self.lease.id),
+                                  metadata=self.metadata, timeout=10)
+        except Exception:
+            pass
 
 
 def fmt(value, digits=3):
@@ -50,14 +105,29 @@ def main():
     args = parse_args()
     if args.stubs:
         sys.path.insert(0, args.stubs)
+    import grpc
     from spg_client import Client, SpgError
+    from spg.v1 import lease_pb2
 
     follow = show_progress if args.progress else None
+    metadata = []
+    if args.token_file:  # sent by hand: grpc refuses call credentials on a plaintext channel
+        metadata.append(("authorization",
+                         "Bearer " + read_bytes(args.token_file).decode().strip()))
+    lease = None
     try:
-        with Client(args.address, timeout=args.timeout) as client:
+        with Client(args.address, timeout=args.timeout, channel=open_channel(args, grpc),
+                    metadata=metadata) as client:
             info = client.info()
             print(f"spgd {info.daemon_version} ({info.api_version}), gripper {info.gripper_id}, "
                   f"driver {info.driver_kind}")
+            if args.lease:
+                try:
+                    lease = Lease(client.stub, lease_pb2, metadata, args.timeout)
+                except grpc.RpcError as err:
+                    raise client.decode(err) from None
+                client.metadata.append(("spg-lease", lease.lease.id))
+                print(f"lease held by {lease.lease.holder}")
             pressures = [float(x) for x in args.pressures.split(",")] if args.pressures else []
             profile = client.sense(pressures, progress=follow).profile
             print(f"profile {profile.id}: gap {fmt(profile.gap_mm)} mm, "
@@ -90,6 +160,9 @@ def main():
         print(f"{err.code.name}: {err.reason + ': ' if err.reason else ''}{err.message}{where}",
               file=sys.stderr)
         return 1
+    finally:
+        if lease:
+            lease.close()
 
     result = {
         "profile_id": profile.id,

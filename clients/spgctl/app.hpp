@@ -39,13 +39,17 @@ struct GlobalOptions {
   bool json = false;
   std::string progress = "auto";  ///< progress.hpp
   bool stderr_is_tty = false;     ///< set by main() for the real stderr
+  std::string ca_file;    ///< TLS: the CA of spgd's certificate
+  std::string cert_file;  ///< mutual TLS: this client's certificate and key
+  std::string key_file;
+  std::string token_file;  ///< bearer token, read from this file (never from the command line)
+  std::string lease;       ///< lease id sent with each call; "auto": acquire, keep, return
 };
 
 /// What a subcommand's action gets: the options, the streams and a client built on demand.
 class Context {
  public:
-  Context(std::ostream& out_stream, std::ostream& err_stream)
-      : out(out_stream), err(err_stream) {}
+  Context(std::ostream& out_stream, std::ostream& err_stream) : out(out_stream), err(err_stream) {}
   GlobalOptions global;
   std::ostream& out;
   std::ostream& err;
@@ -60,6 +64,7 @@ class Context {
  private:
   std::unique_ptr<client::Client> client_;
   std::shared_ptr<class ProgressView> view_;
+  std::unique_ptr<client::LeaseKeeper> keeper_;  ///< --lease auto; destroyed first
 };
 
 /// Each registers its subcommands; the actions run after parsing, inside run().
@@ -70,6 +75,7 @@ void add_grasp_commands(CLI::App& app, Context& ctx);     // grasp
 void add_template_commands(CLI::App& app, Context& ctx);  // templates
 void add_plot_commands(CLI::App& app, Context& ctx);      // plot
 void add_camera_commands(CLI::App& app, Context& ctx);    // calibrate-camera
+void add_lease_commands(CLI::App& app, Context& ctx);     // lease
 
 /// Parses argv, runs the chosen subcommand, returns the exit status.
 /// `stderr_is_tty`: err is a terminal (the progress bar's auto mode).

@@ -44,6 +44,13 @@ void print_state(std::ostream& out, const v1::GripperState& s) {
   f.add("driver_state", s.driver_state());
   if (!s.last_error().empty()) f.add("last_error", s.last_error());
   if (!s.telemetry_conflict().empty()) f.add("telemetry_conflict", s.telemetry_conflict());
+  if (s.lease().enabled())
+    f.add("lease",
+          s.lease().holder().empty()
+              ? "free"
+              : s.lease().holder() + (s.lease().expired()
+                                          ? "  (expired)"
+                                          : "  until " + time_text(s.lease().expire_time())));
   f.add("time", time_text(s.time()));
   f.print(out);
 }

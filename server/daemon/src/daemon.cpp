@@ -14,6 +14,9 @@
 
 #include "grpc/health/v1/health.pb.h"
 #include "reflection_v1.hpp"
+#include "security.hpp"
+#include "spg/access/lease.hpp"
+#include "spg/api/access.hpp"
 #include "spg/api/requests.hpp"
 #include "spg/api/service.hpp"
 #include "spg/core/classify.hpp"
@@ -77,6 +80,8 @@ struct Daemon::Impl {
   std::unique_ptr<TelemetrySink> sink;
   std::unique_ptr<domain::Controller> controller;
   std::unique_ptr<DriverSupervisor> supervisor;  ///< before the controller goes (declared after)
+  std::unique_ptr<access::LeaseManager> leases;
+  std::unique_ptr<api::AccessControl> access;
   std::unique_ptr<api::GripperService> service;
   std::unique_ptr<ReflectionV1> reflection_v1;
   std::unique_ptr<grpc::Server> server;
@@ -114,7 +119,7 @@ void report_duplicate(Daemon::Impl& d, const telemetry::DuplicateReport& r) {
 
 }  // namespace
 
-Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
+Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.config = std::move(config);
   const DaemonConfig& cfg = d.config;
@@ -123,6 +128,9 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   } catch (const InvalidArgument& e) {
     throw ConfigError(e.reason() == "UNKNOWN_DRIVER" ? "driver.kind" : "driver", e.what());
   }
+  const auto credentials = server_credentials(cfg);
+  api::AccessSettings access = access_settings(cfg);
+  log_security(cfg, access);
   d.storage = std::make_unique<storage::Storage>(cfg.storage_path);
   seed(*d.storage, cfg);
   if (const int n = d.storage->close_interrupted_operations())
@@ -175,7 +183,12 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
       std::make_unique<DriverSupervisor>([this] { return impl_->controller->recover_driver(); });
   if (d.publisher) d.publisher->start();
 
-  d.service = std::make_unique<api::GripperService>(*d.controller);
+  if (cfg.leases.enabled)
+    d.leases = std::make_unique<access::LeaseManager>(
+        std::chrono::milliseconds(static_cast<std::int64_t>(cfg.leases.timeout_s * 1000.0)),
+        std::move(hooks.lease_clock));
+  d.access = std::make_unique<api::AccessControl>(std::move(access), d.leases.get());
+  d.service = std::make_unique<api::GripperService>(*d.controller, *d.access);
   grpc::EnableDefaultHealthCheckService(true);
   // The default health service is not built on the C++ descriptors: naming one of health.proto's
   // messages links its descriptor into the generated pool, which reflection serves.
@@ -184,7 +197,7 @@ Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>()) {
   grpc::ServerBuilder builder;
   // No SO_REUSEPORT: a second spgd on a taken port must fail, not share the connections.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
-  builder.AddListeningPort(cfg.listen, grpc::InsecureServerCredentials(), &d.port);
+  builder.AddListeningPort(cfg.listen, credentials, &d.port);
   builder.RegisterService(d.service.get());
   // The services this server has, for reflection v1's list_services (v1alpha asks the server).
   d.reflection_v1 = std::make_unique<ReflectionV1>(

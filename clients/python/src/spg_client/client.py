@@ -20,11 +20,18 @@ class Client:
     """
 
     def __init__(self, address: str = "127.0.0.1:50051", timeout: float = 60.0,
-                 channel: Optional[grpc.Channel] = None):
+                 channel: Optional[grpc.Channel] = None, metadata=None):
         self.address = address
         self.timeout = timeout
+        # Sent with every call: e.g. ("authorization", "Bearer ..."), ("spg-lease", id).
+        self.metadata = list(metadata or [])
         self._channel = channel or grpc.insecure_channel(address)
         self.stub = gripper_pb2_grpc.GripperStub(self._channel)
+
+    @staticmethod
+    def decode(err: grpc.RpcError) -> Exception:
+        """The SpgError (subclass) of a failed call made on `stub` directly."""
+        return decode_rpc_error(err)
 
     def close(self) -> None:
         self._channel.close()
@@ -38,14 +45,16 @@ class Client:
     # ---- plumbing ----
     def _call(self, method: str, request):
         try:
-            return getattr(self.stub, method)(request, timeout=self.timeout)
+            return getattr(self.stub, method)(request, timeout=self.timeout,
+                                              metadata=self.metadata)
         except grpc.RpcError as err:
             raise decode_rpc_error(err) from None
 
     def _follow(self, method: str, request, progress: ProgressFn):
         result = None
         try:
-            for event in getattr(self.stub, method)(request, timeout=self.timeout):
+            for event in getattr(self.stub, method)(request, timeout=self.timeout,
+                                                    metadata=self.metadata):
                 if event.HasField("progress"):
                     progress(event.progress)
                 elif event.HasField("result"):

@@ -7,6 +7,8 @@
 // requests.hpp, calls the domain, converts the result) and writes the response, inside run_rpc()
 // (status.hpp), which maps every failure. The *Stream methods (split streamed) do the same for
 // the three long operations, writing each domain::Progress as it happens, then the result.
+// Before reading, serve() runs the one access check (access.hpp: identity, the method's role, the
+// lease) on the method's name.
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
@@ -14,6 +16,7 @@
 #include <functional>
 #include <type_traits>
 
+#include "spg/api/access.hpp"
 #include "spg/api/requests.hpp"
 #include "spg/api/status.hpp"
 #include "spg/domain/controller.hpp"
@@ -26,15 +29,21 @@ namespace spg::api {
 
 class GripperService final : public v1::Gripper::StreamedService {
  public:
-  explicit GripperService(domain::Controller& controller) : ctl_(controller) {}
+  /// Open access (every caller the anonymous admin, no leases): in-process tests, the fuzzer.
+  explicit GripperService(domain::Controller& controller) : ctl_(controller), access_(open_) {}
+  /// access must outlive the service.
+  GripperService(domain::Controller& controller, const AccessControl& access)
+      : ctl_(controller), access_(access) {}
 
   template <class Req, class Resp>
   using Stream = grpc::ServerUnaryStreamer<Req, Resp>;
   using Ctx = grpc::ServerContext;
   using Empty = google::protobuf::Empty;
-  // What gRPC calls: read, handle, write (serve below).
-#define SPG_API_UNARY(Method, Req, Resp) \
-  grpc::Status Streamed##Method(Ctx* c, Stream<Req, Resp>* s) override { return serve(c, s); }
+  // What gRPC calls: check access, read, handle, write (serve below); method_of() names the
+  // method of each request type for the access check.
+#define SPG_API_UNARY(Method, Req, Resp)                                                       \
+  grpc::Status Streamed##Method(Ctx* c, Stream<Req, Resp>* s) override { return serve(c, s); } \
+  static constexpr const char* method_of(const Req*) { return #Method; }
   SPG_API_UNARY(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelResponse)
   SPG_API_UNARY(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessResponse)
   SPG_API_UNARY(Grasp, v1::GraspRequest, v1::GraspResponse)
@@ -55,12 +64,16 @@ class GripperService final : public v1::Gripper::StreamedService {
   SPG_API_UNARY(DeleteProfile, v1::DeleteProfileRequest, Empty)
   SPG_API_UNARY(DeleteTemplate, v1::DeleteTemplateRequest, Empty)
   SPG_API_UNARY(CalibrateCamera, v1::CalibrateCameraRequest, v1::CalibrateCameraResponse)
+  SPG_API_UNARY(AcquireLease, v1::AcquireLeaseRequest, v1::AcquireLeaseResponse)
+  SPG_API_UNARY(RetainLease, v1::RetainLeaseRequest, v1::RetainLeaseResponse)
+  SPG_API_UNARY(ReturnLease, v1::ReturnLeaseRequest, v1::ReturnLeaseResponse)
+  SPG_API_UNARY(TakeLease, v1::TakeLeaseRequest, v1::TakeLeaseResponse)
 #undef SPG_API_UNARY
   template <class Req, class Event>
   using Split = grpc::ServerSplitStreamer<Req, Event>;
 #define SPG_API_STREAM(Method, Req, Event)                                       \
   grpc::Status Streamed##Method##Stream(Ctx* c, Split<Req, Event>* s) override { \
-    return serve_stream<Req, Event>(c, s);                                       \
+    return serve_stream<Req, Event>(c, s, #Method "Stream");                     \
   }
   SPG_API_STREAM(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelEvent)
   SPG_API_STREAM(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessEvent)
@@ -75,7 +88,7 @@ class GripperService final : public v1::Gripper::StreamedService {
   /// One streamed operation: reads the request, writes an Event{progress} per domain step and
   /// then Event{result}; a failure ends the stream with the mapped status.
   template <class Req, class Event, class S>
-  grpc::Status serve_stream(Ctx* ctx, S* stream) noexcept;
+  grpc::Status serve_stream(Ctx* ctx, S* stream, const char* method) noexcept;
 
   /// Calls of this service running now (the daemon's shutdown waits for them, not for idle
   /// connections).
@@ -122,8 +135,14 @@ class GripperService final : public v1::Gripper::StreamedService {
   void handle(Ctx* c, const v1::DeleteProfileRequest& q, Empty* r);
   void handle(Ctx* c, const v1::DeleteTemplateRequest& q, Empty* r);
   void handle(Ctx* c, const v1::CalibrateCameraRequest& q, v1::CalibrateCameraResponse* r);
+  void handle(Ctx* c, const v1::AcquireLeaseRequest& q, v1::AcquireLeaseResponse* r);
+  void handle(Ctx* c, const v1::RetainLeaseRequest& q, v1::RetainLeaseResponse* r);
+  void handle(Ctx* c, const v1::ReturnLeaseRequest& q, v1::ReturnLeaseResponse* r);
+  void handle(Ctx* c, const v1::TakeLeaseRequest& q, v1::TakeLeaseResponse* r);
 
   domain::Controller& ctl_;
+  AccessControl open_;
+  const AccessControl& access_;
   std::atomic<std::size_t> in_flight_{0};
 };
 
@@ -132,6 +151,7 @@ grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
   const Counted counted(in_flight_);
   Resp response;
   const grpc::Status status = run_rpc(ctx, [&] {
+    access_.authorize(ctx, method_of(static_cast<const Req*>(nullptr)));
     Req request;
     if (!stream->Read(&request)) throw_malformed(Req::default_instance().GetTypeName());
     handle(ctx, request, &response);
@@ -146,9 +166,10 @@ grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
 }
 
 template <class Req, class Event, class S>
-grpc::Status GripperService::serve_stream(Ctx* ctx, S* stream) noexcept {
+grpc::Status GripperService::serve_stream(Ctx* ctx, S* stream, const char* method) noexcept {
   const Counted counted(in_flight_);
   return run_rpc(ctx, [&] {
+    access_.authorize(ctx, method);  // the same one check as serve()
     Req request;
     if (!stream->Read(&request)) throw_malformed(Req::default_instance().GetTypeName());
     Event last;
