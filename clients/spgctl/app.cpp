@@ -69,8 +69,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       "JSON object: code, code_number, reason, message, details); 2 usage error; 3 local failure\n"
       "(unreadable file, gnuplot). Progress of sense, grasp --closed-loop and fit-model --rig\n"
       "goes to stderr (--progress).");
-  app.add_option("--address", ctx.global.address, "spgd address host:port")
-      ->capture_default_str();
+  app.add_option("--address", ctx.global.address, "spgd address host:port")->capture_default_str();
   app.add_option("--timeout", ctx.global.timeout_s, "deadline of each call, seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -102,9 +101,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
   // Name an unknown subcommand (CLI11 would only say that one is required).
   for (size_t i = 1; i < args.size(); ++i) {
-    static const std::set<std::string> with_value{"--address", "--timeout", "--progress", "--ca",
-                                                  "--cert",    "--key",     "--token-file",
-                                                  "--lease"};
+    static const std::set<std::string> with_value{"--address",    "--timeout", "--progress",
+                                                  "--ca",         "--cert",    "--key",
+                                                  "--token-file", "--lease"};
     if (with_value.count(args[i]) != 0) {
       ++i;
       continue;

@@ -39,8 +39,8 @@ struct GlobalOptions {
   bool json = false;
   std::string progress = "auto";  ///< progress.hpp
   bool stderr_is_tty = false;     ///< set by main() for the real stderr
-  std::string ca_file;    ///< TLS: the CA of spgd's certificate
-  std::string cert_file;  ///< mutual TLS: this client's certificate and key
+  std::string ca_file;            ///< TLS: the CA of spgd's certificate
+  std::string cert_file;          ///< mutual TLS: this client's certificate and key
   std::string key_file;
   std::string token_file;  ///< bearer token, read from this file (never from the command line)
   std::string lease;       ///< lease id sent with each call; "auto": acquire, keep, return

@@ -10,7 +10,7 @@ namespace {
 struct FitArgs {
   std::string table;
   bool rig = false;
-  std::vector<double> deflections{0.0, 8.0, 0.2};  // start stop step, mm (the study's grid)
+  std::vector<double> deflections{0.0, 8.0, 0.2};    // start stop step, mm (the study's grid)
   std::vector<double> pressures{10.0, 100.0, 10.0};  // start stop step, kPa
   std::string name;
   bool activate = false;
@@ -48,8 +48,8 @@ void fit(Context& ctx, const FitArgs& a) {
 void add_model_commands(CLI::App& app, Context& ctx) {
   auto a = std::make_shared<FitArgs>();
   auto* fit_cmd = app.add_subcommand("fit-model", "fit and store an SPA model");
-  auto* table = fit_cmd->add_option("--table", a->table,
-                                    "calibration CSV: delta_s_mm,pressure_kpa,force_n");
+  auto* table =
+      fit_cmd->add_option("--table", a->table, "calibration CSV: delta_s_mm,pressure_kpa,force_n");
   auto* rig = fit_cmd->add_flag("--rig", a->rig, "run the calibration rig instead of a table");
   table->excludes(rig);
   fit_cmd->add_option("--deflections", a->deflections, "rig grid START STOP STEP, mm")

@@ -24,8 +24,9 @@ void add_sense_commands(CLI::App& app, Context& ctx) {
   auto a = std::make_shared<SenseArgs>();
   auto* sense =
       app.add_subcommand("sense", "run a pressure sweep and sense the object's stiffness");
-  sense->add_option("--pressures", a->pressures,
-                    "sweep pressures in kPa, e.g. 0,20,40 (default: the study's 0..100 by 10)")
+  sense
+      ->add_option("--pressures", a->pressures,
+                   "sweep pressures in kPa, e.g. 0,20,40 (default: the study's 0..100 by 10)")
       ->delimiter(',');
   sense->add_flag("--no-release", a->no_release,
                   "step up directly instead of releasing to 0 kPa between steps");
@@ -61,8 +62,8 @@ void add_sense_commands(CLI::App& app, Context& ctx) {
   list->callback([&ctx, limit] {
     const auto r = ctx.client().list_profiles(*limit);
     ctx.print(r, [&] {
-      Table t({"id", "created", "name", "gap_mm", "width_mm", "steps", "accepted", "class",
-               "score"});
+      Table t(
+          {"id", "created", "name", "gap_mm", "width_mm", "steps", "accepted", "class", "score"});
       for (const auto& p : r.profiles()) {
         int accepted = 0;
         for (const auto& s : p.steps()) accepted += s.accepted() ? 1 : 0;

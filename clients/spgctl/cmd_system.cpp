@@ -12,8 +12,8 @@ void print_info(std::ostream& out, const v1::GetInfoResponse& r) {
   f.add("gripper_id", r.gripper_id());
   f.add("daemon_version", r.daemon_version());
   f.add("api_version", r.api_version());
-  f.add("driver", r.driver_kind() + (r.driver_description().empty() ? "" : ": " +
-                                                                          r.driver_description()));
+  f.add("driver",
+        r.driver_kind() + (r.driver_description().empty() ? "" : ": " + r.driver_description()));
   const auto& c = r.capabilities();
   f.add("capabilities", std::string("camera ") + (c.camera() ? "yes" : "no") + ", rig " +
                             (c.calibration_rig() ? "yes" : "no") + ", pressure sensor " +
@@ -37,8 +37,8 @@ void print_state(std::ostream& out, const v1::GripperState& s) {
     f.add("operation", s.operation() + " " + s.operation_id() + "  step " +
                            std::to_string(s.step_index()) + "/" + std::to_string(s.step_count()));
   }
-  f.add("pressure_kpa", num(s.pressure_kpa(), 2) + "  (commanded " +
-                            num(s.commanded_pressure_kpa(), 2) + ")");
+  f.add("pressure_kpa",
+        num(s.pressure_kpa(), 2) + "  (commanded " + num(s.commanded_pressure_kpa(), 2) + ")");
   f.add("active_model", s.active_model_id().empty() ? "-" : s.active_model_id());
   f.add("latest_profile", s.latest_profile_id().empty() ? "-" : s.latest_profile_id());
   f.add("driver_state", s.driver_state());

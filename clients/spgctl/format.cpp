@@ -20,22 +20,33 @@ std::string time_text(const google::protobuf::Timestamp& time) {
 
 std::string state_kind_text(v1::GripperStateKind kind) {
   switch (kind) {
-    case v1::GRIPPER_STATE_KIND_IDLE: return "idle";
-    case v1::GRIPPER_STATE_KIND_BUSY: return "busy";
-    case v1::GRIPPER_STATE_KIND_HOLDING: return "holding";
-    case v1::GRIPPER_STATE_KIND_FAULT: return "fault";
-    default: return "unspecified";
+    case v1::GRIPPER_STATE_KIND_IDLE:
+      return "idle";
+    case v1::GRIPPER_STATE_KIND_BUSY:
+      return "busy";
+    case v1::GRIPPER_STATE_KIND_HOLDING:
+      return "holding";
+    case v1::GRIPPER_STATE_KIND_FAULT:
+      return "fault";
+    default:
+      return "unspecified";
   }
 }
 
 std::string outcome_text(v1::GraspOutcome outcome) {
   switch (outcome) {
-    case v1::GRASP_OUTCOME_PLANNED: return "planned (dry run)";
-    case v1::GRASP_OUTCOME_APPLIED: return "applied (open loop)";
-    case v1::GRASP_OUTCOME_CONVERGED: return "converged (closed loop)";
-    case v1::GRASP_OUTCOME_NOT_CONVERGED: return "not converged (closed loop)";
-    case v1::GRASP_OUTCOME_NO_CONTACT: return "no contact";
-    default: return "unspecified";
+    case v1::GRASP_OUTCOME_PLANNED:
+      return "planned (dry run)";
+    case v1::GRASP_OUTCOME_APPLIED:
+      return "applied (open loop)";
+    case v1::GRASP_OUTCOME_CONVERGED:
+      return "converged (closed loop)";
+    case v1::GRASP_OUTCOME_NOT_CONVERGED:
+      return "not converged (closed loop)";
+    case v1::GRASP_OUTCOME_NO_CONTACT:
+      return "no contact";
+    default:
+      return "unspecified";
   }
 }
 
@@ -46,8 +57,8 @@ void print_model(std::ostream& out, const v1::SpaModel& model) {
   fields.add("source", model.source());
   fields.add("created", time_text(model.create_time()));
   fields.print(out);
-  Table table({"pressure_kpa", "slope_n_per_mm", "+-95%", "intercept_n", "+-95%", "rmse_n",
-               "points"});
+  Table table(
+      {"pressure_kpa", "slope_n_per_mm", "+-95%", "intercept_n", "+-95%", "rmse_n", "points"});
   for (const auto& line : model.lines()) {
     table.add({num(line.pressure_kpa(), 1), num(line.slope_n_per_mm(), 4),
                num(line.slope_ci95_n_per_mm(), 4), num(line.intercept_n(), 4),
@@ -97,8 +108,8 @@ void print_profile(std::ostream& out, const v1::StiffnessProfile& profile) {
                            ", right " + num(profile.right_gap_mm()) + ")");
   fields.add("object_width_mm", num(profile.object_width_mm()));
   fields.print(out);
-  Table table({"pressure_kpa", "deflection_mm", "left_mm", "right_mm", "deformation_mm",
-               "force_n", "+-95%", "stiffness_n_per_mm", "smoothed", "accepted"});
+  Table table({"pressure_kpa", "deflection_mm", "left_mm", "right_mm", "deformation_mm", "force_n",
+               "+-95%", "stiffness_n_per_mm", "smoothed", "accepted"});
   for (const auto& s : profile.steps()) {
     table.add({num(s.pressure_kpa(), 1), num(s.deflection_mm()), num(s.left_deflection_mm()),
                num(s.right_deflection_mm()), num(s.deformation_mm()), num(s.force_n()),

@@ -5,8 +5,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -44,13 +44,19 @@ void write_template(const std::string& path, const v1::StiffnessTemplate& t) {
     const double dd = t.points(hi).deformation_mm() - t.points(lo).deformation_mm();
     const double k = dd > 0 ? (t.points(hi).force_n() - t.points(lo).force_n()) / dd : NAN;
     out << t.points(i).deformation_mm() << ' ' << t.points(i).force_n() << ' ';
-    if (std::isfinite(k)) out << k; else out << "NaN";
+    if (std::isfinite(k))
+      out << k;
+    else
+      out << "NaN";
     out << '\n';
   }
 }
 
 void put(std::ostream& out, double v) {
-  if (std::isfinite(v)) out << v; else out << "NaN";
+  if (std::isfinite(v))
+    out << v;
+  else
+    out << "NaN";
 }
 
 }  // namespace
@@ -61,10 +67,14 @@ std::string write_plot_files(const std::string& dir, const v1::StiffnessProfile&
     auto out = open_out(dir + "/profile.dat");
     out << "# curve: deformation_mm force_n stiffness_n_per_mm stiffness_sigma_n_per_mm\n";
     for (const auto& c : profile.curve()) {
-      put(out, c.deformation_mm()); out << ' ';
-      put(out, c.force_n()); out << ' ';
-      put(out, c.stiffness_n_per_mm()); out << ' ';
-      put(out, c.stiffness_sigma_n_per_mm()); out << '\n';
+      put(out, c.deformation_mm());
+      out << ' ';
+      put(out, c.force_n());
+      out << ' ';
+      put(out, c.stiffness_n_per_mm());
+      out << ' ';
+      put(out, c.stiffness_sigma_n_per_mm());
+      out << '\n';
     }
   }
   {
@@ -73,12 +83,18 @@ std::string write_plot_files(const std::string& dir, const v1::StiffnessProfile&
            "pressure_kpa\n";
     for (const auto& s : profile.steps()) {
       if (!s.accepted()) continue;
-      put(out, s.deformation_mm()); out << ' ';
-      put(out, s.force_n()); out << ' ';
-      put(out, s.force_ci95_n()); out << ' ';
-      put(out, s.smoothed_stiffness_n_per_mm()); out << ' ';
-      put(out, s.stiffness_sigma_n_per_mm()); out << ' ';
-      put(out, s.pressure_kpa()); out << '\n';
+      put(out, s.deformation_mm());
+      out << ' ';
+      put(out, s.force_n());
+      out << ' ';
+      put(out, s.force_ci95_n());
+      out << ' ';
+      put(out, s.smoothed_stiffness_n_per_mm());
+      out << ' ';
+      put(out, s.stiffness_sigma_n_per_mm());
+      out << ' ';
+      put(out, s.pressure_kpa());
+      out << '\n';
     }
   }
   std::ostringstream force_plot;
@@ -87,15 +103,15 @@ std::string write_plot_files(const std::string& dir, const v1::StiffnessProfile&
     const auto& t = templates.templates(i);
     const std::string file = dir + "/template_" + std::to_string(i) + ".dat";
     write_template(file, t);
-    const std::string style = " with lines dt 2 lw 1.5 lc " + std::to_string(i + 2) +
-                              " title " + quoted("template " + t.label());
+    const std::string style = " with lines dt 2 lw 1.5 lc " + std::to_string(i + 2) + " title " +
+                              quoted("template " + t.label());
     force_plot << quoted(file) << " using 1:2" << style << ", ";
     stiff_plot << quoted(file) << " using 1:3" << style << ", ";
   }
-  const std::string label = profile.id() + (profile.classification().label().empty()
-                                                ? std::string()
-                                                : " (classified " +
-                                                      profile.classification().label() + ")");
+  const std::string label =
+      profile.id() + (profile.classification().label().empty()
+                          ? std::string()
+                          : " (classified " + profile.classification().label() + ")");
   force_plot << quoted(dir + "/profile.dat") << " using 1:2 with lines lw 2 lc 1 title "
              << quoted("sensed curve") << ", " << quoted(dir + "/steps.dat")
              << " using 1:2:3 with yerrorbars pt 7 lc 1 title " << quoted("sensed steps (95 %)");

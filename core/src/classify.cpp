@@ -136,9 +136,9 @@ std::vector<StiffnessTemplate> parse_compression_csv(const std::string& text) {
     throw InvalidArgument("BAD_HEADER", where + "header must be delta_o_mm,<label>_n,...");
   }
   if (header.size() - 1 > kMaxTemplatesPerTable) {
-    throw InvalidArgument("TOO_MANY_TEMPLATES", where + "more than " +
-                                                    std::to_string(kMaxTemplatesPerTable) +
-                                                    " templates");
+    throw InvalidArgument(
+        "TOO_MANY_TEMPLATES",
+        where + "more than " + std::to_string(kMaxTemplatesPerTable) + " templates");
   }
   std::vector<StiffnessTemplate> out;
   for (std::size_t c = 1; c < header.size(); ++c) {

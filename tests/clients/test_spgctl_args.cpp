@@ -35,8 +35,8 @@ TEST(SpgctlArgs, HelpListsEverySubcommandAndExitsZero) {
 TEST(SpgctlArgs, SubcommandHelpShowsItsOptions) {
   const auto r = spgctl({"grasp", "--help"});
   EXPECT_EQ(r.code, 0);
-  for (const char* opt : {"--force", "--deformation", "--pressure", "--profile", "--dry-run",
-                          "--closed-loop"}) {
+  for (const char* opt :
+       {"--force", "--deformation", "--pressure", "--profile", "--dry-run", "--closed-loop"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   }
 }
@@ -77,8 +77,7 @@ TEST(SpgctlArgs, TimeoutMustBePositive) {
   std::ostringstream out, err;
   EXPECT_EQ(spg::ctl::run({"spgctl", "--timeout", "0", "info"}, out, err), spg::ctl::kExitUsage);
   EXPECT_EQ(spg::ctl::run({"spgctl", "--timeout", "-3", "info"}, out, err), spg::ctl::kExitUsage);
-  EXPECT_EQ(spg::ctl::run({"spgctl", "--timeout", "soon", "info"}, out, err),
-            spg::ctl::kExitUsage);
+  EXPECT_EQ(spg::ctl::run({"spgctl", "--timeout", "soon", "info"}, out, err), spg::ctl::kExitUsage);
 }
 
 TEST(SpgctlArgs, PlotNeedsAnOutputFile) {
@@ -104,9 +103,8 @@ TEST(SpgctlArgs, WithJsonAFailureIsOneJsonObjectOnStderr) {
 
 TEST(SpgctlArgs, GlobalOptionsAreAcceptedAfterTheSubcommand) {
   std::ostringstream out, err;
-  const int code = spg::ctl::run({"spgctl", "state", "--json", "--address", "127.0.0.1:1",
-                                  "--timeout", "5"},
-                                 out, err);
+  const int code = spg::ctl::run(
+      {"spgctl", "state", "--json", "--address", "127.0.0.1:1", "--timeout", "5"}, out, err);
   EXPECT_EQ(code, spg::ctl::kExitRpc) << err.str();
   // --json after the subcommand took effect: the failure is JSON.
   EXPECT_EQ(err.str().rfind("{\"code\":\"UNAVAILABLE\",\"code_number\":14,", 0), 0u) << err.str();

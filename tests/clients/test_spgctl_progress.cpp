@@ -41,7 +41,7 @@ TEST(SpgctlProgress, BarFillsInProportion) {
   EXPECT_EQ(progress_bar(0, 4, 8), "[........] 0/4");
   EXPECT_EQ(progress_bar(1, 4, 8), "[##......] 1/4");
   EXPECT_EQ(progress_bar(4, 4, 8), "[########] 4/4");
-  EXPECT_EQ(progress_bar(9, 4, 8), "[########] 4/4");  // clamped
+  EXPECT_EQ(progress_bar(9, 4, 8), "[########] 4/4");         // clamped
   EXPECT_EQ(progress_bar(3, 11, 11), "[###........]  3/11");  // counts aligned on "11/11"
   EXPECT_EQ(progress_bar(0, 0, 4), "[....] 0/0");
 }

@@ -21,7 +21,8 @@ namespace {
 /// A driver with only a camera (pressure is a stored number): enough for the capture path.
 class CameraOnlyDriver final : public drivers::Driver {
  public:
-  explicit CameraOnlyDriver(const drivers::DriverParams& p) : camera_(make_video_camera_device(p)) {}
+  explicit CameraOnlyDriver(const drivers::DriverParams& p)
+      : camera_(make_video_camera_device(p)) {}
   std::string kind() const override { return "camera-only"; }
   drivers::Capabilities capabilities() const override {
     drivers::Capabilities c;

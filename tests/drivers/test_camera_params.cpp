@@ -87,8 +87,8 @@ TEST(CameraOpen, AMissingDeviceOrFileIsNamed) {
   const std::string video = (dir / "one.avi").string();
   spg::test::write_mjpg(video, {cv::Mat(720, 1280, CV_8UC3, cv::Scalar::all(100))});
   auto two = make_video_camera_device({{"camera.layout", "two_devices"},
-                                 {"camera.device", video},
-                                 {"camera.device2", (dir / "two.avi").string()}});
+                                       {"camera.device", video},
+                                       {"camera.device2", (dir / "two.avi").string()}});
   const Status s = two->open();
   EXPECT_EQ(s.reason, "CAMERA_OPEN_FAILED");
   EXPECT_NE(s.detail.find("two.avi"), std::string::npos) << s.detail;

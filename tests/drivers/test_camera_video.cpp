@@ -146,10 +146,11 @@ TEST(CameraTwoDevices, TwoFilesGiveCameraOneAndCameraTwo) {
   }
   spg::test::write_mjpg((dir / "cam1.avi").string(), one);
   spg::test::write_mjpg((dir / "cam2.avi").string(), two);
-  auto camera = make_video_camera_device({{"camera.layout", "two_devices"},
-                                    {"camera.device", (dir / "cam1.avi").string()},
-                                    {"camera.device2", (dir / "cam2.avi").string()},
-                                    {"camera.calibration", spg::test::write_calibration(dir)}});
+  auto camera =
+      make_video_camera_device({{"camera.layout", "two_devices"},
+                                {"camera.device", (dir / "cam1.avi").string()},
+                                {"camera.device2", (dir / "cam2.avi").string()},
+                                {"camera.calibration", spg::test::write_calibration(dir)}});
   ASSERT_TRUE(camera->open().ok);
   for (int k = 0; k < 3; ++k) {
     const Result<Frame> r = camera->grab();

@@ -11,11 +11,11 @@ namespace {
 // Tolerances. The mock's camera adds 0.1 px of noise at 190 mm depth and the daemon senses with
 // the model fitted from the study's table while the mock follows the shipped SRT M3064 model, so
 // sensed values differ a little from the exact equilibrium:
-constexpr double kDeflectionTolMm = 0.25;   // per step, sensed vs true tip deflection
-constexpr double kForceTolN = 0.10;         // per step, sensed vs true force
-constexpr double kGapTolMm = 0.30;          // sensed vs configured gap
-constexpr double kWidthTolMm = 0.50;        // sensed vs configured object width
-constexpr double kOcclusionMm = 3.8;        // tips sink into the tube beyond ~4 mm: not checked
+constexpr double kDeflectionTolMm = 0.25;  // per step, sensed vs true tip deflection
+constexpr double kForceTolN = 0.10;        // per step, sensed vs true force
+constexpr double kGapTolMm = 0.30;         // sensed vs configured gap
+constexpr double kWidthTolMm = 0.50;       // sensed vs configured object width
+constexpr double kOcclusionMm = 3.8;       // tips sink into the tube beyond ~4 mm: not checked
 constexpr double kModelMaxDeflectionMm = 10.0;
 // Grasps. Open loop inherits the profile's errors (the study saw up to 0.5 mm and 0.9 N);
 // closed loop must reach the 0.05 N on force.
@@ -111,7 +111,8 @@ void expect_profile_matches_truth(const v1::StiffnessProfile& p, const MockTruth
     const double f_study = study.at(s.deformation_mm());
     if (std::isfinite(f_study)) {
       const double slope = (study.at(std::min(s.deformation_mm() + 0.1, study.x.back())) -
-                            study.at(std::max(s.deformation_mm() - 0.1, 0.0))) / 0.2;
+                            study.at(std::max(s.deformation_mm() - 0.1, 0.0))) /
+                           0.2;
       EXPECT_NEAR(s.force_n(), f_study, kForceTolN + kDeflectionTolMm * std::fabs(slope))
           << where << " vs compression test";
     }
@@ -125,8 +126,8 @@ void expect_profile_matches_truth(const v1::StiffnessProfile& p, const MockTruth
 void expect_force_grasp(const v1::GraspResponse& r, double target_n, Loop loop,
                         const MockTruth& truth) {
   EXPECT_NEAR(r.plan().predicted_force_n(), target_n, 1e-3) << "the plan inverts the prediction";
-  EXPECT_EQ(r.outcome(), loop == Loop::kClosed ? v1::GRASP_OUTCOME_CONVERGED
-                                               : v1::GRASP_OUTCOME_APPLIED);
+  EXPECT_EQ(r.outcome(),
+            loop == Loop::kClosed ? v1::GRASP_OUTCOME_CONVERGED : v1::GRASP_OUTCOME_APPLIED);
   if (loop == Loop::kOpen) {
     EXPECT_NEAR(r.applied_pressure_kpa(), r.plan().pressure_kpa(), 0.11);
   }
@@ -142,8 +143,8 @@ void expect_force_grasp(const v1::GraspResponse& r, double target_n, Loop loop,
 void expect_deformation_grasp(const v1::GraspResponse& r, double target_mm, Loop loop,
                               const MockTruth& truth) {
   EXPECT_NEAR(r.plan().predicted_deformation_mm(), target_mm, 1e-3);
-  EXPECT_EQ(r.outcome(), loop == Loop::kClosed ? v1::GRASP_OUTCOME_CONVERGED
-                                               : v1::GRASP_OUTCOME_APPLIED);
+  EXPECT_EQ(r.outcome(),
+            loop == Loop::kClosed ? v1::GRASP_OUTCOME_CONVERGED : v1::GRASP_OUTCOME_APPLIED);
   const Equilibrium t = truth.at(r.applied_pressure_kpa());
   EXPECT_NEAR(t.deformation_mm, target_mm,
               loop == Loop::kClosed ? kClosedDeformationTolMm : kOpenDeformationTolMm)

@@ -136,8 +136,8 @@ TEST_F(Errors, UnreachableForceIsOutOfRangeWithTheRange) {
   for (bool dry : {false, true}) {
     auto request = force(50.0);
     request.set_dry_run(dry);
-    const auto e = expect_error([&] { c().grasp(request); }, grpc::StatusCode::OUT_OF_RANGE,
-                                "50 N");
+    const auto e =
+        expect_error([&] { c().grasp(request); }, grpc::StatusCode::OUT_OF_RANGE, "50 N");
     EXPECT_EQ(e.detail().field(), "target_force_n");
     ASSERT_TRUE(e.detail().has_range());
     // The reachable range is what the profile reaches: its largest accepted force.
@@ -146,12 +146,12 @@ TEST_F(Errors, UnreachableForceIsOutOfRangeWithTheRange) {
     EXPECT_NEAR(e.detail().range().hi(), max_accepted_force_n(*profile_), 0.1);
     EXPECT_NE(e.status_message().find("50"), std::string::npos) << e.status_message();
   }
-  const auto e = expect_error([&] { c().grasp(deformation(30.0)); },
-                              grpc::StatusCode::OUT_OF_RANGE, "30 mm");
+  const auto e =
+      expect_error([&] { c().grasp(deformation(30.0)); }, grpc::StatusCode::OUT_OF_RANGE, "30 mm");
   EXPECT_EQ(e.detail().field(), "target_deformation_mm");
   EXPECT_TRUE(e.detail().has_range());
-  const auto p = expect_error([&] { c().grasp(pressure(150.0)); },
-                              grpc::StatusCode::OUT_OF_RANGE, "150 kPa");
+  const auto p =
+      expect_error([&] { c().grasp(pressure(150.0)); }, grpc::StatusCode::OUT_OF_RANGE, "150 kPa");
   EXPECT_EQ(p.detail().field(), "target_pressure_kpa");
   EXPECT_DOUBLE_EQ(p.detail().range().hi(), 100.0);
 }
@@ -159,9 +159,12 @@ TEST_F(Errors, UnreachableForceIsOutOfRangeWithTheRange) {
 TEST_F(Errors, NanAndNegativeTargetsAreInvalidArguments) {
   const double nan = std::nan("");
   const std::vector<std::pair<std::string, v1::GraspRequest>> cases{
-      {"target_force_n", force(nan)},           {"target_force_n", force(-1.0)},
-      {"target_deformation_mm", deformation(nan)}, {"target_deformation_mm", deformation(-0.5)},
-      {"target_pressure_kpa", pressure(nan)},   {"target_pressure_kpa", pressure(-10.0)},
+      {"target_force_n", force(nan)},
+      {"target_force_n", force(-1.0)},
+      {"target_deformation_mm", deformation(nan)},
+      {"target_deformation_mm", deformation(-0.5)},
+      {"target_pressure_kpa", pressure(nan)},
+      {"target_pressure_kpa", pressure(-10.0)},
       {"target_force_n", force(INFINITY)}};
   for (const auto& [field, request] : cases) {
     const auto e = expect_error([&] { c().grasp(request); }, grpc::StatusCode::INVALID_ARGUMENT,
@@ -183,21 +186,19 @@ TEST_F(Errors, UnknownIdsAreNotFound) {
                "profile");
   expect_error([&] { c().get_model("model-does-not-exist"); }, grpc::StatusCode::NOT_FOUND,
                "model");
-  expect_error([&] { c().set_active_model("model-does-not-exist"); },
-               grpc::StatusCode::NOT_FOUND, "activate");
-  expect_error([&] { c().get_template("no-such-tube"); }, grpc::StatusCode::NOT_FOUND,
-               "template");
+  expect_error([&] { c().set_active_model("model-does-not-exist"); }, grpc::StatusCode::NOT_FOUND,
+               "activate");
+  expect_error([&] { c().get_template("no-such-tube"); }, grpc::StatusCode::NOT_FOUND, "template");
 }
 
 TEST_F(Errors, MalformedTablesAreInvalidAndStoreNothing) {
-  const std::vector<std::string> tables{
-      "",
-      "# only a comment\n",
-      "delta_s_mm,pressure_kpa,force_n\n",
-      "deflection,p,f\n1,10,0.2\n",
-      "delta_s_mm,pressure_kpa,force_n\n1.0,10\n",
-      "delta_s_mm,pressure_kpa,force_n\n1.0,ten,0.2\n",
-      "delta_s_mm,pressure_kpa,force_n\n1.0,10,0.2,7\n"};
+  const std::vector<std::string> tables{"",
+                                        "# only a comment\n",
+                                        "delta_s_mm,pressure_kpa,force_n\n",
+                                        "deflection,p,f\n1,10,0.2\n",
+                                        "delta_s_mm,pressure_kpa,force_n\n1.0,10\n",
+                                        "delta_s_mm,pressure_kpa,force_n\n1.0,ten,0.2\n",
+                                        "delta_s_mm,pressure_kpa,force_n\n1.0,10,0.2,7\n"};
   for (const auto& table : tables) {
     v1::FitSPAModelRequest request;
     request.set_table_csv(table);

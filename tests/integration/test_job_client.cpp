@@ -73,8 +73,7 @@ TEST_P(JobClient, FitSenseClassifyGraspRelease) {
   expect_force_grasp(c.grasp(by_force(force_n, profile.id(), false)), force_n, Loop::kOpen, truth);
   EXPECT_EQ(c.get_state().state().kind(), v1::GRIPPER_STATE_KIND_HOLDING);
   c.release();
-  expect_force_grasp(c.grasp(by_force(force_n, profile.id(), true)), force_n, Loop::kClosed,
-                     truth);
+  expect_force_grasp(c.grasp(by_force(force_n, profile.id(), true)), force_n, Loop::kClosed, truth);
   c.release();
   expect_deformation_grasp(c.grasp(by_deformation(deformation_mm, profile.id(), false)),
                            deformation_mm, Loop::kOpen, truth);
@@ -98,8 +97,7 @@ TEST_P(JobClient, FitSenseClassifyGraspRelease) {
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }
 
-INSTANTIATE_TEST_SUITE_P(Tubes, JobClient,
-                         ::testing::Values("thin", "slim", "medium", "thick"));
+INSTANTIATE_TEST_SUITE_P(Tubes, JobClient, ::testing::Values("thin", "slim", "medium", "thick"));
 
 }  // namespace
 }  // namespace spg::test

@@ -30,8 +30,8 @@ TEST_P(JobSpgctl, FitSenseClassifyGraspPlotRelease) {
 
   std::string json;
   const auto table = (data_dir() / "spa_calibration_srt_m3064.csv").string();
-  const auto fit = ctl.call<v1::FitSPAModelResponse>({"fit-model", "--table", table, "--activate"},
-                                                     &json);
+  const auto fit =
+      ctl.call<v1::FitSPAModelResponse>({"fit-model", "--table", table, "--activate"}, &json);
   expect_model_matches_study(fit);
   expect_json_keys(json, {"model", "lines", "pressure_kpa", "slope_n_per_mm", "intercept_n",
                           "rejected_points", "deflection_mm", "force_n", "reason"});
@@ -41,9 +41,8 @@ TEST_P(JobSpgctl, FitSenseClassifyGraspPlotRelease) {
   expect_profile_matches_truth(profile, truth, tube);
   expect_json_keys(json, {"profile", "id", "gap_mm", "object_width_mm", "steps", "pressure_kpa",
                           "deflection_mm", "symmetric_deflection_mm", "left_deflection_mm",
-                          "right_deflection_mm", "force_n", "deformation_mm",
-                          "stiffness_n_per_mm", "accepted", "reason", "classification", "label",
-                          "score", "ranking"});
+                          "right_deflection_mm", "force_n", "deformation_mm", "stiffness_n_per_mm",
+                          "accepted", "reason", "classification", "label", "score", "ranking"});
   EXPECT_EQ(profile.model_id(), fit.model().id());
 
   // The human table of the stored profile names the classification.
@@ -85,9 +84,12 @@ TEST_P(JobSpgctl, FitSenseClassifyGraspPlotRelease) {
   EXPECT_EQ(state.state().kind(), v1::GRIPPER_STATE_KIND_IDLE);
 
   // Listings through the human tables.
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"models", "list"}, {"profiles", "list"}, {"templates", "list"},
-        {"operations"}, {"info"}, {"state"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"models", "list"},
+                                               {"profiles", "list"},
+                                               {"templates", "list"},
+                                               {"operations"},
+                                               {"info"},
+                                               {"state"}}) {
     const auto r = ctl.run(args, false);
     EXPECT_EQ(r.exit_code, 0) << Spgctl::join(args) << ": " << r.err;
     EXPECT_FALSE(r.out.empty()) << Spgctl::join(args);
@@ -101,9 +103,9 @@ TEST(RigSpgctl, FitModelByTheCalibrationRigRecoversTheMocksActuator) {
   Daemon daemon(dir.path(), options);
   const MockTruth truth(options.driver);
   const Spgctl ctl(daemon.address(), dir.path());
-  const auto fit = ctl.call<v1::FitSPAModelResponse>(
-      {"fit-model", "--rig", "--deflections", "0", "6", "1", "--pressures", "20", "100", "20",
-       "--name", "rig"});
+  const auto fit =
+      ctl.call<v1::FitSPAModelResponse>({"fit-model", "--rig", "--deflections", "0", "6", "1",
+                                         "--pressures", "20", "100", "20", "--name", "rig"});
   EXPECT_EQ(fit.model().source(), "rig");
   EXPECT_FALSE(fit.model().active()) << "not asked to activate";
   ASSERT_EQ(fit.model().lines_size(), 5);

@@ -20,11 +20,11 @@ TEST(PythonExample, SensesAndGraspsByForce) {
   Daemon daemon(dir.path(), options);
   const MockTruth truth(options.driver);
   const double target_n = 0.6;
-  const auto r = run_process({SPG_TEST_PYTHON,
-                              (source_dir() / "clients/python/spg_cell_example.py").string(),
-                              "--address", daemon.address(), "--force", "0.6", "--closed-loop",
-                              "--no-release", "--stubs", SPG_TEST_PYTHON_STUBS},
-                             dir.path(), std::chrono::seconds(180));
+  const auto r =
+      run_process({SPG_TEST_PYTHON, (source_dir() / "clients/python/spg_cell_example.py").string(),
+                   "--address", daemon.address(), "--force", "0.6", "--closed-loop", "--no-release",
+                   "--stubs", SPG_TEST_PYTHON_STUBS},
+                  dir.path(), std::chrono::seconds(180));
   ASSERT_FALSE(r.timed_out);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("classified as slim"), std::string::npos) << r.out;
@@ -48,11 +48,10 @@ TEST(PythonExample, SensesAndGraspsByForce) {
   c.release();
 
   // A failing call: exit 1 with the status code name on stderr.
-  const auto bad = run_process({SPG_TEST_PYTHON,
-                                (source_dir() / "clients/python/spg_cell_example.py").string(),
-                                "--address", daemon.address(), "--force", "50", "--stubs",
-                                SPG_TEST_PYTHON_STUBS},
-                               dir.path(), std::chrono::seconds(180));
+  const auto bad = run_process(
+      {SPG_TEST_PYTHON, (source_dir() / "clients/python/spg_cell_example.py").string(), "--address",
+       daemon.address(), "--force", "50", "--stubs", SPG_TEST_PYTHON_STUBS},
+      dir.path(), std::chrono::seconds(180));
   EXPECT_EQ(bad.exit_code, 1) << bad.out << bad.err;
   EXPECT_EQ(bad.err.rfind("OUT_OF_RANGE: ", 0), 0u) << bad.err;
 }

@@ -22,7 +22,7 @@ struct Equilibrium {
   double force_n = 0.0;         ///< mean of the sides' tip forces (= object force when touching)
   double left_deflection_mm = 0.0;
   double right_deflection_mm = 0.0;
-  bool touching = false;        ///< both sides touch the object
+  bool touching = false;  ///< both sides touch the object
 };
 
 class MockTruth {

@@ -40,8 +40,8 @@ std::string field_of_refusal(const v1::FitSPAModelRequest& r) {
 }
 
 TEST(Requests, RigGridOfExactlyTheLimitConverts) {
-  const auto command = to_command(rig_request(static_cast<int>(kMaxGridValues),
-                                              static_cast<int>(kMaxGridValues)));
+  const auto command =
+      to_command(rig_request(static_cast<int>(kMaxGridValues), static_cast<int>(kMaxGridValues)));
   const auto& grid = std::get<domain::RigGrid>(command.source);
   ASSERT_EQ(grid.deflections_mm.size(), kMaxGridValues);
   ASSERT_EQ(grid.pressures_kpa.size(), kMaxGridValues);

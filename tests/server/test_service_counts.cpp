@@ -45,8 +45,7 @@ TEST_F(ServiceTest, FramesPerStepAtTheLimitSensesAndAboveIsRefusedBeforeMoving) 
   req.set_frames_per_step(101);
   v1::SenseStiffnessResponse resp;
   auto c1 = ctx();
-  EXPECT_EQ(stub_->SenseStiffness(c1.get(), req, &resp).error_code(),
-            StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(stub_->SenseStiffness(c1.get(), req, &resp).error_code(), StatusCode::INVALID_ARGUMENT);
   EXPECT_EQ(detail_of(*c1).reason(), "TOO_MANY_FRAMES");
   EXPECT_EQ(detail_of(*c1).field(), "frames_per_step");
   EXPECT_EQ(state().commanded_pressure_kpa(), 0.0);  // refused before any motion
@@ -64,8 +63,7 @@ TEST_F(ServiceTest, TemplatesPerImportAtTheLimitAndAbove) {
   const std::size_t before = template_count(*stub_, 1000, "", nullptr);
   v1::ImportTemplateResponse resp;
   auto c1 = ctx();
-  EXPECT_EQ(stub_->ImportTemplate(c1.get(), req, &resp).error_code(),
-            StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(stub_->ImportTemplate(c1.get(), req, &resp).error_code(), StatusCode::INVALID_ARGUMENT);
   EXPECT_EQ(detail_of(*c1).reason(), "TOO_MANY_TEMPLATES");
   EXPECT_EQ(template_count(*stub_, 1000, "", nullptr), before);
 

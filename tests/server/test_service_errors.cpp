@@ -2,11 +2,10 @@
 // refused with the right code and reason while changing nothing.
 #include <grpcpp/generic/generic_stub.h>
 
-#include <condition_variable>
-#include <mutex>
-
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
 
 #include "service_fixture.hpp"
 

@@ -106,7 +106,8 @@ TEST_F(ServiceTest, TableSizeLimitAtAndAbove) {
 }
 
 TEST_F(ServiceTest, NamesAreBoundedAtTheLimitAndAbove) {
-  const std::string table = read_text(std::string(SPG_TEST_DATA) + "/spa_calibration_srt_m3064.csv");
+  const std::string table =
+      read_text(std::string(SPG_TEST_DATA) + "/spa_calibration_srt_m3064.csv");
   v1::FitSPAModelRequest req;
   req.set_table_csv(table);
   req.set_name(std::string(256, 'n'));
@@ -124,7 +125,8 @@ TEST_F(ServiceTest, NamesAreBoundedAtTheLimitAndAbove) {
 }
 
 TEST_F(ServiceTest, OnlyCanonicalIdsActivateAModel) {
-  const std::string table = read_text(std::string(SPG_TEST_DATA) + "/spa_calibration_srt_m3064.csv");
+  const std::string table =
+      read_text(std::string(SPG_TEST_DATA) + "/spa_calibration_srt_m3064.csv");
   v1::FitSPAModelRequest fit;
   fit.set_table_csv(table);
   v1::FitSPAModelResponse fitted;
@@ -144,7 +146,8 @@ TEST_F(ServiceTest, OnlyCanonicalIdsActivateAModel) {
 }
 
 TEST_F(ServiceTest, ListingsArePagedAndDeleteFreesTheList) {
-  const std::string table = read_text(std::string(SPG_TEST_DATA) + "/spa_calibration_srt_m3064.csv");
+  const std::string table =
+      read_text(std::string(SPG_TEST_DATA) + "/spa_calibration_srt_m3064.csv");
   for (int i = 0; i < 3; ++i) {
     v1::FitSPAModelRequest fit;
     fit.set_table_csv(table);

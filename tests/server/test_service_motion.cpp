@@ -72,9 +72,8 @@ TEST_F(ServiceTest, SenseThenGraspOnTheProfile) {
 TEST_F(ServiceTest, SecondMotionIsAbortedAndReadsAreNotBlocked) {
   auto sweep_ctx = ctx();
   v1::SenseStiffnessResponse sweep;
-  auto running = std::async(std::launch::async, [&] {
-    return stub_->SenseStiffness(sweep_ctx.get(), {}, &sweep);
-  });
+  auto running = std::async(std::launch::async,
+                            [&] { return stub_->SenseStiffness(sweep_ctx.get(), {}, &sweep); });
   ASSERT_TRUE(wait_state(busy_sensing));
   // Reads answer while the sweep runs.
   v1::GetInfoResponse info;
@@ -102,9 +101,8 @@ TEST_F(ServiceTest, SecondMotionIsAbortedAndReadsAreNotBlocked) {
 TEST_F(ServiceTest, StopInterruptsASweepAndVents) {
   auto sweep_ctx = ctx();
   v1::SenseStiffnessResponse sweep;
-  auto running = std::async(std::launch::async, [&] {
-    return stub_->SenseStiffness(sweep_ctx.get(), {}, &sweep);
-  });
+  auto running = std::async(std::launch::async,
+                            [&] { return stub_->SenseStiffness(sweep_ctx.get(), {}, &sweep); });
   ASSERT_TRUE(wait_state(busy_sensing));
   v1::StopResponse stop;
   auto c = ctx();
@@ -126,9 +124,8 @@ TEST_F(ServiceTest, StopInterruptsASweepAndVents) {
 TEST_F(ServiceTest, ClientCancelStopsTheSweepAndTheNextCallSucceeds) {
   auto sweep_ctx = ctx();
   v1::SenseStiffnessResponse sweep;
-  auto running = std::async(std::launch::async, [&] {
-    return stub_->SenseStiffness(sweep_ctx.get(), {}, &sweep);
-  });
+  auto running = std::async(std::launch::async,
+                            [&] { return stub_->SenseStiffness(sweep_ctx.get(), {}, &sweep); });
   ASSERT_TRUE(wait_state(busy_sensing));
   sweep_ctx->TryCancel();
   EXPECT_EQ(running.get().error_code(), StatusCode::CANCELLED);

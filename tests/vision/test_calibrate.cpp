@@ -50,24 +50,27 @@ TEST(CalibrateStereo, RecoversIntrinsicsAndBaselineFromRenderedBoards) {
   views.back().cam2.setTo(cv::Scalar::all(90));
   const CalibrationReport r = calibrate_stereo(views, kBoard);
   const StereoCalibration& c = r.calibration;
-  std::printf("[figures] calibration from %zu rendered board pairs (%zu used, %zu rejected): "
-              "overall RMS %.3f px, flagged %zu (threshold %.2f px)\n", views.size(),
-              r.used_views.size(), r.rejected_views.size(), r.rms_px, r.flagged_views.size(),
-              r.flag_rms_px);
+  std::printf(
+      "[figures] calibration from %zu rendered board pairs (%zu used, %zu rejected): "
+      "overall RMS %.3f px, flagged %zu (threshold %.2f px)\n",
+      views.size(), r.used_views.size(), r.rejected_views.size(), r.rms_px, r.flagged_views.size(),
+      r.flag_rms_px);
   for (int cam = 1; cam <= 2; ++cam) {
     const cv::Matx33d& K = cam == 1 ? c.K1 : c.K2;
     const cv::Matx33d& Kt = cam == 1 ? truth.K1 : truth.K2;
-    std::printf("[figures]   camera %d: fx %.2f (truth %.2f) fy %.2f (%.2f) cx %.2f (%.2f) "
-                "cy %.2f (%.2f) px\n", cam, K(0, 0), Kt(0, 0), K(1, 1), Kt(1, 1), K(0, 2),
-                Kt(0, 2), K(1, 2), Kt(1, 2));
+    std::printf(
+        "[figures]   camera %d: fx %.2f (truth %.2f) fy %.2f (%.2f) cx %.2f (%.2f) "
+        "cy %.2f (%.2f) px\n",
+        cam, K(0, 0), Kt(0, 0), K(1, 1), Kt(1, 1), K(0, 2), Kt(0, 2), K(1, 2), Kt(1, 2));
     EXPECT_NEAR(K(0, 0), Kt(0, 0), 3.0);
     EXPECT_NEAR(K(1, 1), Kt(1, 1), 3.0);
     EXPECT_NEAR(K(0, 2), Kt(0, 2), 2.0);
     EXPECT_NEAR(K(1, 2), Kt(1, 2), 2.0);
   }
-  std::printf("[figures]   baseline %.3f mm (truth %.3f), T (%.3f %.3f %.3f) truth (%.3f %.3f "
-              "%.3f) mm\n", cv::norm(c.T), cv::norm(truth.T), c.T[0], c.T[1], c.T[2], truth.T[0],
-              truth.T[1], truth.T[2]);
+  std::printf(
+      "[figures]   baseline %.3f mm (truth %.3f), T (%.3f %.3f %.3f) truth (%.3f %.3f "
+      "%.3f) mm\n",
+      cv::norm(c.T), cv::norm(truth.T), c.T[0], c.T[1], c.T[2], truth.T[0], truth.T[1], truth.T[2]);
   EXPECT_NEAR(cv::norm(c.T), cv::norm(truth.T), 0.2);
   EXPECT_LT(cv::norm(c.T - truth.T), 0.5);
   EXPECT_LT(cv::norm(c.R - truth.R), 2e-3);
@@ -89,8 +92,10 @@ TEST(CalibrateStereo, FlagsAViewWhoseImagesDisagree) {
   views[3].cam2 = view(truth, cv::Vec3d(64, 25, 300), 0.1, 0.35, 0.2, 500).cam2;
   views[3].cam1 = view(truth, cv::Vec3d(60, 25, 300), 0.1, 0.35, 0.2, 501).cam1;
   const CalibrationReport r = calibrate_stereo(views, kBoard);
-  std::printf("[figures] disagreeing view: per-view RMS of view 3 %.3f px, median view ~%.3f px, "
-              "flagged:", r.view_rms_px[3], r.view_rms_px[0]);
+  std::printf(
+      "[figures] disagreeing view: per-view RMS of view 3 %.3f px, median view ~%.3f px, "
+      "flagged:",
+      r.view_rms_px[3], r.view_rms_px[0]);
   for (int i : r.flagged_views) std::printf(" %d", i);
   std::printf("\n");
   ASSERT_FALSE(r.flagged_views.empty());

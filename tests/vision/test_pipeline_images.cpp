@@ -109,8 +109,10 @@ TEST(PipelineImages, NoisyBlurredSweep) {
     o.blur_sigma = blur;
     o.noise_sigma = noise;
     const double j = jitter_px(o);
-    std::printf("[figures] noise sigma %.0f grey levels, blur sigma %.1f px: detection jitter "
-                "%.3f px per coordinate (tip pixel)\n", o.noise_sigma, o.blur_sigma, j);
+    std::printf(
+        "[figures] noise sigma %.0f grey levels, blur sigma %.1f px: detection jitter "
+        "%.3f px per coordinate (tip pixel)\n",
+        o.noise_sigma, o.blur_sigma, j);
     const SweepFigures f = sweep(study_calibration(), o, 1000);
     print("rendered, noise + blur", f);
     EXPECT_LE(f.rejected, max_rejected);  // at 70 grey levels of noise a marker can be lost
@@ -135,10 +137,11 @@ TEST(PipelineImages, ObjectWidthFromImages) {
       ASSERT_TRUE(m.has_object) << m.object_reason << ": " << m.object_detail;
       const GapEstimate g = DeflectionEstimator(m).gaps(m);
       const double gap_truth = 0.5 * (24.0 - w);
-      std::printf("[figures] object %.2f mm (noise %.0f): measured %.4f mm (err %+.4f), gap "
-                  "left %.4f right %.4f truth %.4f mm\n", w, noise, m.object_width_mm,
-                  m.object_width_mm - f.truth.object_width_mm, g.left_gap_mm, g.right_gap_mm,
-                  gap_truth);
+      std::printf(
+          "[figures] object %.2f mm (noise %.0f): measured %.4f mm (err %+.4f), gap "
+          "left %.4f right %.4f truth %.4f mm\n",
+          w, noise, m.object_width_mm, m.object_width_mm - f.truth.object_width_mm, g.left_gap_mm,
+          g.right_gap_mm, gap_truth);
       EXPECT_NEAR(m.object_width_mm, f.truth.object_width_mm, 0.1);
       EXPECT_NEAR(g.left_gap_mm, gap_truth, 0.1);
       EXPECT_NEAR(g.right_gap_mm, gap_truth, 0.1);

@@ -20,8 +20,8 @@ TEST(Renderer, BandEdgeCarriesExactAreaCoverage) {
   // Hand geometry: the band's left edge x = -10.5 mm at z = 190 mm -> u = 639.5 - 1000*10.5/190.
   const double ue = 639.5 - 1000.0 * 10.5 / 190.0;
   const int col = static_cast<int>(std::floor(ue + 0.5));  // the pixel the edge crosses
-  const double cover = col + 0.5 - ue;                    // object share of that pixel
-  const int row = 400;                                    // inside the band, below the tips
+  const double cover = col + 0.5 - ue;                     // object share of that pixel
+  const int row = 400;                                     // inside the band, below the tips
   for (int ch = 0; ch < 3; ++ch) {
     const double bg = s.background_bgr[ch], ob = s.object.colour_bgr[ch];
     EXPECT_EQ(f.images.cam1.at<cv::Vec3b>(row, col - 1)[ch], s.background_bgr[ch]);

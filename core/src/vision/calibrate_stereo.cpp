@@ -14,9 +14,9 @@ bool find_board(const cv::Mat& img, const BoardSpec& b, std::vector<cv::Point2f>
   cv::Mat grey = img;
   if (img.channels() == 3) cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
   const cv::Size pattern(b.inner_cols, b.inner_rows);
-  if (!cv::findChessboardCorners(grey, pattern, *corners,
-                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
-                                     cv::CALIB_CB_FAST_CHECK))
+  if (!cv::findChessboardCorners(
+          grey, pattern, *corners,
+          cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK))
     return false;
   cv::cornerSubPix(grey, *corners, cv::Size(5, 5), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 50, 1e-4));

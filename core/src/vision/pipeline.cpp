@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <future>
 #include <mutex>
-#include <system_error>
 #include <opencv2/imgproc.hpp>
+#include <system_error>
 #include <tuple>
 
 #include "detection.hpp"

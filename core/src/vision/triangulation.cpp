@@ -8,7 +8,9 @@
 namespace spg::vision::detail {
 namespace {
 
-const cv::Matx33d& K_of(const StereoCalibration& cal, int cam) { return cam == 1 ? cal.K1 : cal.K2; }
+const cv::Matx33d& K_of(const StereoCalibration& cal, int cam) {
+  return cam == 1 ? cal.K1 : cal.K2;
+}
 const cv::Mat& D_of(const StereoCalibration& cal, int cam) { return cam == 1 ? cal.D1 : cal.D2; }
 
 double line_distance(const cv::Vec3d& line, const Pixel& p) {

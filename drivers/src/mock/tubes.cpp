@@ -13,16 +13,22 @@ namespace {
 
 const char* label(MockObject which) {
   switch (which) {
-    case MockObject::kThin: return "thin";
-    case MockObject::kSlim: return "slim";
-    case MockObject::kMedium: return "medium";
-    case MockObject::kThick: return "thick";
-    default: return "";
+    case MockObject::kThin:
+      return "thin";
+    case MockObject::kSlim:
+      return "slim";
+    case MockObject::kMedium:
+      return "medium";
+    case MockObject::kThick:
+      return "thick";
+    default:
+      return "";
   }
 }
 
 const std::vector<StiffnessTemplate>& tubes() {
-  static const std::vector<StiffnessTemplate> t = parse_compression_csv(study_compression_tests_csv());
+  static const std::vector<StiffnessTemplate> t =
+      parse_compression_csv(study_compression_tests_csv());
   return t;
 }
 
@@ -46,8 +52,8 @@ const std::vector<double>& tube_table_deformation_mm() {
 const std::vector<double>& tube_table_force_n(MockObject which) {
   static const std::vector<std::vector<double>> cols = [] {
     std::vector<std::vector<double>> out;
-    for (MockObject o : {MockObject::kThin, MockObject::kSlim, MockObject::kMedium,
-                         MockObject::kThick}) {
+    for (MockObject o :
+         {MockObject::kThin, MockObject::kSlim, MockObject::kMedium, MockObject::kThick}) {
       std::vector<double> f;
       for (const auto& p : tube(o).points) f.push_back(p.force_n);
       out.push_back(std::move(f));
@@ -56,11 +62,16 @@ const std::vector<double>& tube_table_force_n(MockObject which) {
   }();
   static const std::vector<double> none;
   switch (which) {
-    case MockObject::kThin: return cols[0];
-    case MockObject::kSlim: return cols[1];
-    case MockObject::kMedium: return cols[2];
-    case MockObject::kThick: return cols[3];
-    default: return none;
+    case MockObject::kThin:
+      return cols[0];
+    case MockObject::kSlim:
+      return cols[1];
+    case MockObject::kMedium:
+      return cols[2];
+    case MockObject::kThick:
+      return cols[3];
+    default:
+      return none;
   }
 }
 

@@ -53,7 +53,8 @@ T scalar(const YAML::Node& map, const std::string& prefix, const std::string& ke
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    throw ConfigError(join(prefix, key), "cannot read '" + node.Scalar() + "' as the expected type");
+    throw ConfigError(join(prefix, key),
+                      "cannot read '" + node.Scalar() + "' as the expected type");
   }
 }
 
@@ -116,8 +117,9 @@ void parse_driver(const YAML::Node& root, const std::string& base_dir, DaemonCon
   if (cfg.driver_kind == "mock" && cfg.driver_params.count("object") != 0) {
     static const std::set<std::string> objects{"thin", "slim", "medium", "thick", "spring", "none"};
     if (objects.count(cfg.driver_params["object"]) == 0)
-      throw ConfigError("driver.object", "must be one of thin, slim, medium, thick, spring, none; got '" +
-                                             cfg.driver_params["object"] + "'");
+      throw ConfigError("driver.object",
+                        "must be one of thin, slim, medium, thick, spring, none; got '" +
+                            cfg.driver_params["object"] + "'");
   }
 }
 
@@ -158,8 +160,9 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
   DaemonConfig cfg;
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw ConfigError("(document)", "must be a mapping of keys");
-  reject_unknown(root, "", {"listen", "gripper_id", "storage", "driver", "safety", "sensing",
-                            "telemetry", "log", "tls", "auth", "leases", "insecure"});
+  reject_unknown(root, "",
+                 {"listen", "gripper_id", "storage", "driver", "safety", "sensing", "telemetry",
+                  "log", "tls", "auth", "leases", "insecure"});
 
   cfg.listen = scalar<std::string>(root, "", "listen", cfg.listen);
   check_listen(cfg.listen);
@@ -180,26 +183,28 @@ DaemonConfig parse_config(const std::string& yaml_text, const std::string& base_
 
   const YAML::Node safety = section(root, "safety");
   if (safety)
-    reject_unknown(safety, "safety", {"min_pressure_kpa", "max_pressure_kpa", "max_sweep_steps",
-                                      "closed_loop_max_iterations", "max_closed_loop_step_kpa"});
+    reject_unknown(safety, "safety",
+                   {"min_pressure_kpa", "max_pressure_kpa", "max_sweep_steps",
+                    "closed_loop_max_iterations", "max_closed_loop_step_kpa"});
   auto& s = cfg.safety;
   s.min_pressure_kpa = number(safety, "safety", "min_pressure_kpa", s.min_pressure_kpa, -100, 100);
   s.max_pressure_kpa = number(safety, "safety", "max_pressure_kpa", s.max_pressure_kpa, -100, 100);
   if (s.max_pressure_kpa <= s.min_pressure_kpa)
     throw ConfigError("safety.max_pressure_kpa", "must be above safety.min_pressure_kpa");
   s.max_sweep_steps = count(safety, "safety", "max_sweep_steps", s.max_sweep_steps, 2, 1000);
-  s.closed_loop_max_iterations = count(safety, "safety", "closed_loop_max_iterations",
-                                       s.closed_loop_max_iterations, 1, 100);
+  s.closed_loop_max_iterations =
+      count(safety, "safety", "closed_loop_max_iterations", s.closed_loop_max_iterations, 1, 100);
   s.max_closed_loop_step_kpa =
       number(safety, "safety", "max_closed_loop_step_kpa", s.max_closed_loop_step_kpa, 0.1, 200);
 
   const YAML::Node sensing = section(root, "sensing");
   if (sensing)
-    reject_unknown(sensing, "sensing", {"settle_consecutive_reads", "settle_tolerance_kpa",
-                                        "settle_timeout_ms", "frames_per_step"});
+    reject_unknown(sensing, "sensing",
+                   {"settle_consecutive_reads", "settle_tolerance_kpa", "settle_timeout_ms",
+                    "frames_per_step"});
   auto& d = cfg.sensing;
-  d.settle_consecutive_reads = count(sensing, "sensing", "settle_consecutive_reads",
-                                     d.settle_consecutive_reads, 1, 1000);
+  d.settle_consecutive_reads =
+      count(sensing, "sensing", "settle_consecutive_reads", d.settle_consecutive_reads, 1, 1000);
   d.settle_tolerance_kpa =
       number(sensing, "sensing", "settle_tolerance_kpa", d.settle_tolerance_kpa, 0.001, 50);
   d.settle_timeout_ms =

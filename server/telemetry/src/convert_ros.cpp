@@ -1,8 +1,8 @@
 #include "convert_ros.hpp"
 
-#include "convert.hpp"
-
 #include <cstring>
+
+#include "convert.hpp"
 
 namespace spg::telemetry {
 

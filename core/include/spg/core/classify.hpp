@@ -25,9 +25,9 @@ struct RankEntry {
 };
 
 struct Classification {
-  std::string label;      ///< best match, empty when no template overlaps
+  std::string label;  ///< best match, empty when no template overlaps
   double score = 0.0;
-  double margin = 0.0;    ///< score of first minus score of second
+  double margin = 0.0;             ///< score of first minus score of second
   std::vector<RankEntry> ranking;  ///< best first
 };
 

@@ -9,11 +9,12 @@
 namespace spg::vision {
 
 /// Parse FileStorage text (YAML or JSON) with keys image_width, image_height, K1, D1, K2, D2, R, T
-/// (T in mm). Throws spg::InvalidArgument (reason CALIBRATION_INVALID) naming the offending key when
-/// a key is missing, has the wrong shape or holds a non-finite value.
+/// (T in mm). Throws spg::InvalidArgument (reason CALIBRATION_INVALID) naming the offending key
+/// when a key is missing, has the wrong shape or holds a non-finite value.
 StereoCalibration calibration_from_string(const std::string& text);
 
-/// Serialise to FileStorage text (YAML unless json). Throws InvalidArgument on an invalid calibration.
+/// Serialise to FileStorage text (YAML unless json). Throws InvalidArgument on an invalid
+/// calibration.
 std::string calibration_to_string(const StereoCalibration& calibration, bool json = false);
 
 /// Throws InvalidArgument (CALIBRATION_INVALID) when sizes, shapes or values are not usable.
@@ -35,17 +36,18 @@ struct BoardSpec {
 
 struct CalibrationReport {
   StereoCalibration calibration;
-  double rms_px = 0.0;                  ///< overall RMS reprojection error (cv::stereoCalibrate)
-  std::vector<double> view_rms_px;      ///< per used view: RMS over both cameras
-  std::vector<int> used_views;          ///< indices into the input views where the board was found
-  std::vector<int> rejected_views;      ///< board not found in one or both images
-  std::vector<int> flagged_views;       ///< used views with RMS over flag_rms_px
+  double rms_px = 0.0;              ///< overall RMS reprojection error (cv::stereoCalibrate)
+  std::vector<double> view_rms_px;  ///< per used view: RMS over both cameras
+  std::vector<int> used_views;      ///< indices into the input views where the board was found
+  std::vector<int> rejected_views;  ///< board not found in one or both images
+  std::vector<int> flagged_views;   ///< used views with RMS over flag_rms_px
   double flag_rms_px = 0.0;
 };
 
 /// Detect the chessboard in every pair (sub-pixel corners), run cv::stereoCalibrate (intrinsics,
 /// 5 distortion coefficients, R, T in mm). Views whose RMS exceeds max(1.0 px, 3 x median) are
-/// flagged. Throws InvalidArgument (BOARD_INVALID / TOO_FEW_VIEWS) when fewer than 3 pairs are usable.
+/// flagged. Throws InvalidArgument (BOARD_INVALID / TOO_FEW_VIEWS) when fewer than 3 pairs are
+/// usable.
 CalibrationReport calibrate_stereo(const std::vector<StereoImages>& views, const BoardSpec& board);
 
 }  // namespace spg::vision

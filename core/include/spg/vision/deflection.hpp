@@ -12,14 +12,14 @@
 namespace spg::vision {
 
 struct SideDeflection {
-  double left_mm = kNaN;   ///< left tip's displacement toward the object (toward the right tip)
-  double right_mm = kNaN;  ///< right tip's displacement toward the object
+  double left_mm = kNaN;       ///< left tip's displacement toward the object (toward the right tip)
+  double right_mm = kNaN;      ///< right tip's displacement toward the object
   double symmetric_mm = kNaN;  ///< the study's rule: (rest distance - distance) / 2, 3D distances
   double tip_distance_mm = kNaN;
 };
 
 struct GapEstimate {
-  double left_gap_mm = kNaN;   ///< rest left tip to the object's left edge, along the closing axis
+  double left_gap_mm = kNaN;  ///< rest left tip to the object's left edge, along the closing axis
   double right_gap_mm = kNaN;
   double object_width_mm = kNaN;  ///< between the edges, along the closing axis on the plane
   double rest_tip_distance_mm = kNaN;
@@ -42,10 +42,10 @@ class DeflectionEstimator {
 
  private:
   FrameMeasurement rest_;
-  cv::Vec3d centre_;  ///< stereo centre
-  cv::Vec3d axis_;    ///< unit, rest left -> rest right
-  cv::Vec3d origin_;  ///< rest midpoint (on the plane)
-  cv::Vec3d normal_;  ///< unit plane normal
+  cv::Vec3d centre_;          ///< stereo centre
+  cv::Vec3d axis_;            ///< unit, rest left -> rest right
+  cv::Vec3d origin_;          ///< rest midpoint (on the plane)
+  cv::Vec3d normal_;          ///< unit plane normal
   cv::Vec3d left0_, right0_;  ///< rest tips on the plane
 };
 

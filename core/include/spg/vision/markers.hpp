@@ -8,9 +8,9 @@ namespace spg::vision {
 
 struct TipMarker {
   int id = 0;
-  double size_mm = 10.0;        ///< black square side (ArUco 4x4 plus a one-cell black border)
-  double plate_mm = 13.0;       ///< white plate (quiet zone) around it
-  cv::Vec3d offset_mm{0, 0, 0}; ///< marker centre minus tip point, camera-1 frame
+  double size_mm = 10.0;         ///< black square side (ArUco 4x4 plus a one-cell black border)
+  double plate_mm = 13.0;        ///< white plate (quiet zone) around it
+  cv::Vec3d offset_mm{0, 0, 0};  ///< marker centre minus tip point, camera-1 frame
 };
 
 /// Left tip: id 0, marker outward (-x) and above (-y) the tip so the tip row stays clear.

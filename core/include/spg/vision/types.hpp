@@ -35,9 +35,9 @@ struct StereoObservation {
   Correspondence left_tip;
   Correspondence right_tip;
   bool has_edges = false;
-  Correspondence left_edge;   ///< the object's outer edge on the left tip's side
+  Correspondence left_edge;  ///< the object's outer edge on the left tip's side
   Correspondence right_edge;
-  bool undistorted = true;    ///< pixels are in undistorted images (else undistorted first)
+  bool undistorted = true;  ///< pixels are in undistorted images (else undistorted first)
 };
 
 /// A raw stereo pair (8-bit, grey or BGR), one image per camera.
