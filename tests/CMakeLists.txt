@@ -7,7 +7,7 @@ set(SPG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_subdirectory(support)
 # A missing folder is a configure error, never a silently smaller suite.
 foreach(area architecture core vision drivers procedures domain server security clients integration
-             accuracy dds interop load bench fuzz fuzz_requests hardware)
+             accuracy dds interop load bench fuzz fuzz_requests hardware lint)
   add_subdirectory(${area})
 endforeach()
 
