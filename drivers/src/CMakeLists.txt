@@ -17,7 +17,8 @@ target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../inc
 # speak Modbus (libmodbus); the camera reads through cv::VideoCapture (videoio: V4L2, video files,
 # image sequences).
 target_link_libraries(spg_drivers PUBLIC spg_core spg_vision Threads::Threads
-  PRIVATE spg_warnings spg::sim PkgConfig::MODBUS opencv_videoio ${CMAKE_DL_LIBS})
+  PRIVATE spg_warnings spg::sim PkgConfig::MODBUS opencv_videoio ${CMAKE_DL_LIBS}
+          Eigen3::Eigen)  # the mock's finger surface fit
 # The replay of image folders loads libopencv_imgcodecs on its first read (replay/image_file.cpp).
 # (videoio itself depends on imgcodecs, so a spgd with the camera code loads it at start anyway.)
 target_compile_definitions(spg_drivers PRIVATE
