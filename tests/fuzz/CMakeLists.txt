@@ -36,10 +36,11 @@ spg_fuzz_target(fuzz_driver_params)
 target_link_libraries(fuzz_driver_params PRIVATE spg_drivers)
 
 # The daemon's config parser alone (spg_server would pull in gRPC, DDS and SQLite).
-spg_fuzz_target(fuzz_daemon_config ${PROJECT_SOURCE_DIR}/server/daemon/src/config.cpp)
+spg_fuzz_target(fuzz_daemon_config ${PROJECT_SOURCE_DIR}/server/daemon/src/config.cpp
+  ${PROJECT_SOURCE_DIR}/server/daemon/src/config_security.cpp)
 target_include_directories(fuzz_daemon_config PRIVATE ${PROJECT_SOURCE_DIR}/server/daemon/include
   ${PROJECT_SOURCE_DIR}/server/domain/include)
-target_link_libraries(fuzz_daemon_config PRIVATE spg_drivers yaml-cpp)
+target_link_libraries(fuzz_daemon_config PRIVATE spg_drivers spg_access yaml-cpp)
 
 # `cmake --build --preset fuzz --target spg_fuzz` builds them all.
 get_property(_targets GLOBAL PROPERTY SPG_FUZZ_TARGETS)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # package.deb: builds the Debian packages of this build with CPack (cmake/packaging.cmake), checks
-# their metadata and contents with dpkg-deb, unpacks them into a scratch root (dpkg -x; nothing is
-# installed on this machine) and runs the packaged spgd with the packaged configuration (only its
-# listen address and storage path changed) and the packaged spgctl against it.
+# their metadata and contents with dpkg-deb, installs them with dpkg -i into a scratch root with its
+# own dpkg database (dpkg --root; the machine's own packages are untouched, so their dependencies
+# are not checked there: --force-depends), runs the installed spgd with the installed configuration
+# (only its listen address and storage path changed) and the installed spgctl against it, then
+# removes (configuration kept) and purges (configuration gone) the package.
 # Usage: check_deb.sh BUILD_DIR SCRATCH_DIR
 set -euo pipefail
 build=$1
@@ -42,9 +44,15 @@ for pattern in '/cmake/spg/spgConfig\.cmake$' '/include/spg/client/client\.hpp$'
   grep -Eq -- "$pattern" <<<"$dev_contents" || fail "nothing matching $pattern in spg-dev"
 done
 
-# The packaged binaries and configuration, unpacked.
+# Installed into the scratch root.
 root=$scratch/root
-dpkg -x "$runtime" "$root"
+mkdir -p "$root/var/lib/dpkg/info" "$root/var/lib/dpkg/updates"
+touch "$root/var/lib/dpkg/status"
+rootdpkg() { dpkg --root="$root" --force-not-root --force-depends --log=/dev/null "$@"; }
+rootdpkg -i "$runtime" "$dev" >"$scratch/dpkg-install.log" 2>&1 ||
+  { cat "$scratch/dpkg-install.log"; fail "dpkg -i"; }
+[[ $(dpkg-query --root="$root" -W -f='${Status}' spg) == "install ok installed" ]] ||
+  fail "spg is not installed in the scratch root"
 grep -q "^ExecStart=/usr/bin/spgd --config /etc/spgd/spgd.yaml" \
   "$root/usr/lib/systemd/system/spgd.service" || fail "the unit does not start /usr/bin/spgd"
 config=$root/etc/spgd/test.yaml   # beside the shipped one: its relative DDS config resolves there
@@ -65,4 +73,14 @@ grep -q "mock" <<<"$info" || fail "spgctl info does not name the mock driver"
 kill -TERM "$pid"
 wait "$pid" || fail "packaged spgd exited with status $? on SIGTERM"
 trap - EXIT
+
+# Removal keeps the admin's configuration (a conffile); purging removes it too.
+rm -f "$config"
+rootdpkg -r spg spg-dev >"$scratch/dpkg-remove.log" 2>&1 ||
+  { cat "$scratch/dpkg-remove.log"; fail "dpkg -r"; }
+[[ ! -e "$root/usr/bin/spgd" && ! -e "$root/usr/lib/systemd/system/spgd.service" ]] ||
+  fail "dpkg -r left the binaries or the unit"
+[[ -e "$root/etc/spgd/spgd.yaml" ]] || fail "dpkg -r removed the configuration (a conffile)"
+rootdpkg --purge spg >"$scratch/dpkg-purge.log" 2>&1 || { cat "$scratch/dpkg-purge.log"; fail "purge"; }
+[[ ! -e "$root/etc/spgd/spgd.yaml" ]] || fail "dpkg --purge left /etc/spgd/spgd.yaml"
 echo "package.deb: passed"
