@@ -16,7 +16,8 @@ from setuptools.command.build_py import build_py
 HERE = pathlib.Path(__file__).resolve().parent
 PROTOS = [
     "spg/v1/error.proto", "spg/v1/model.proto", "spg/v1/profile.proto",
-    "spg/v1/progress.proto", "spg/v1/gripper.proto",
+    "spg/v1/progress.proto", "spg/v1/camera.proto", "spg/v1/lease.proto",
+    "spg/v1/gripper.proto",
     "google/rpc/status.proto", "google/rpc/error_details.proto",
 ]
 WITH_SERVICES = {"spg/v1/gripper.proto"}

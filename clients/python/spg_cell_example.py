@@ -115,46 +115,46 @@ def main():
         metadata.append(("authorization",
                          "Bearer " + read_bytes(args.token_file).decode().strip()))
     lease = None
-    try:
-        with Client(args.address, timeout=args.timeout, channel=open_channel(args, grpc),
-                    metadata=metadata) as client:
-            info = client.info()
-            print(f"spgd {info.daemon_version} ({info.api_version}), gripper {info.gripper_id}, "
-                  f"driver {info.driver_kind}")
-            if args.lease:
-                try:
-                    lease = Lease(client.stub, lease_pb2, metadata, args.timeout)
-                except grpc.RpcError as err:
-                    raise client.decode(err) from None
-                client.metadata.append(("spg-lease", lease.lease.id))
-                print(f"lease held by {lease.lease.holder}")
-            pressures = [float(x) for x in args.pressures.split(",")] if args.pressures else []
-            profile = client.sense(pressures, progress=follow).profile
-            print(f"profile {profile.id}: gap {fmt(profile.gap_mm)} mm, "
-                  f"object width {fmt(profile.object_width_mm)} mm")
-            print(f"{'kPa':>6} {'deflection':>10} {'deformation':>11} {'force_N':>8} "
-                  f"{'k_N/mm':>7}")
-            for s in profile.steps:
-                print(f"{s.pressure_kpa:6.1f} {fmt(s.deflection_mm):>10} "
-                      f"{fmt(s.deformation_mm):>11} {fmt(s.force_n):>8} "
-                      f"{fmt(s.stiffness_n_per_mm):>7} {'' if s.accepted else s.reason}")
-            c = profile.classification
-            print(f"classified as {c.label or '(none)'} (score {fmt(c.score)}); ranking: "
-                  + ", ".join(f"{r.label} {fmt(r.score)}" for r in c.ranking))
+    client = Client(args.address, timeout=args.timeout, channel=open_channel(args, grpc),
+                    metadata=metadata)
+    try:  # the lease is returned (finally) before the channel closes
+        info = client.info()
+        print(f"spgd {info.daemon_version} ({info.api_version}), gripper {info.gripper_id}, "
+              f"driver {info.driver_kind}")
+        if args.lease:
+            try:
+                lease = Lease(client.stub, lease_pb2, metadata, args.timeout)
+            except grpc.RpcError as err:
+                raise client.decode(err) from None
+            client.metadata.append(("spg-lease", lease.lease.id))
+            print(f"lease held by {lease.lease.holder}")
+        pressures = [float(x) for x in args.pressures.split(",")] if args.pressures else []
+        profile = client.sense(pressures, progress=follow).profile
+        print(f"profile {profile.id}: gap {fmt(profile.gap_mm)} mm, "
+              f"object width {fmt(profile.object_width_mm)} mm")
+        print(f"{'kPa':>6} {'deflection':>10} {'deformation':>11} {'force_N':>8} "
+              f"{'k_N/mm':>7}")
+        for s in profile.steps:
+            print(f"{s.pressure_kpa:6.1f} {fmt(s.deflection_mm):>10} "
+                  f"{fmt(s.deformation_mm):>11} {fmt(s.force_n):>8} "
+                  f"{fmt(s.stiffness_n_per_mm):>7} {'' if s.accepted else s.reason}")
+        c = profile.classification
+        print(f"classified as {c.label or '(none)'} (score {fmt(c.score)}); ranking: "
+              + ", ".join(f"{r.label} {fmt(r.score)}" for r in c.ranking))
 
-            grasp = client.grasp(force_n=args.force, profile_id=profile.id,
-                                 closed_loop=args.closed_loop,
-                                 progress=follow if args.closed_loop else None)
-            from spg.v1 import gripper_pb2
-            outcome = gripper_pb2.GraspOutcome.Name(grasp.outcome)
-            print(f"grasp to {args.force} N: plan {fmt(grasp.plan.pressure_kpa, 2)} kPa "
-                  f"(predicted {fmt(grasp.plan.predicted_force_n)} N, "
-                  f"{fmt(grasp.plan.predicted_deformation_mm)} mm); {outcome}; applied "
-                  f"{fmt(grasp.applied_pressure_kpa, 2)} kPa, measured "
-                  f"{fmt(grasp.measured_force_n)} N, {fmt(grasp.measured_deformation_mm)} mm")
-            if not args.no_release:
-                client.release()
-                print("released")
+        grasp = client.grasp(force_n=args.force, profile_id=profile.id,
+                             closed_loop=args.closed_loop,
+                             progress=follow if args.closed_loop else None)
+        from spg.v1 import gripper_pb2
+        outcome = gripper_pb2.GraspOutcome.Name(grasp.outcome)
+        print(f"grasp to {args.force} N: plan {fmt(grasp.plan.pressure_kpa, 2)} kPa "
+              f"(predicted {fmt(grasp.plan.predicted_force_n)} N, "
+              f"{fmt(grasp.plan.predicted_deformation_mm)} mm); {outcome}; applied "
+              f"{fmt(grasp.applied_pressure_kpa, 2)} kPa, measured "
+              f"{fmt(grasp.measured_force_n)} N, {fmt(grasp.measured_deformation_mm)} mm")
+        if not args.no_release:
+            client.release()
+            print("released")
     except SpgError as err:
         where = f" (field {err.field})" if err.field and err.field not in err.message else ""
         print(f"{err.code.name}: {err.reason + ': ' if err.reason else ''}{err.message}{where}",
@@ -163,6 +163,7 @@ def main():
     finally:
         if lease:
             lease.close()
+        client.close()
 
     result = {
         "profile_id": profile.id,

@@ -11,6 +11,17 @@ namespace fs = std::filesystem;
 DaemonOptions DaemonOptions::for_object(const std::string& object, double time_scale) {
   DaemonOptions o;
   o.driver["object"] = object;
+  // The job tests check the daemon end to end against a truth they compute exactly (truth.cpp:
+  // an in-test mock with these parameters, at static equilibrium), so they run the mock of the
+  // first release: the per-pressure lines as finger truth, no creep or hysteresis, the
+  // renderer's own calibration, 0.1 px noise. The mock's independent truth (the defaults) and
+  // the honest accuracy against it are measured by tests/accuracy (docs/accuracy.md) and
+  // tests/drivers (test_mock_truth.cpp).
+  o.driver["finger_truth"] = "lines";
+  o.driver["object_creep"] = "0";
+  o.driver["object_hysteresis"] = "0";
+  o.driver["calibration_error"] = "0";
+  o.driver["pixel_noise_px"] = "0.1";
   std::ostringstream ts;
   ts << time_scale;
   o.driver["time_scale"] = ts.str();

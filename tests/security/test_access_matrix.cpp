@@ -23,18 +23,20 @@ struct Expected {
 
 const std::map<std::string, Expected>& expected() {
   static const std::map<std::string, Expected> e{
-      {"GetState", {"observer", false}},       {"GetInfo", {"observer", false}},
-      {"ListModels", {"observer", false}},     {"GetModel", {"observer", false}},
-      {"ListProfiles", {"observer", false}},   {"GetProfile", {"observer", false}},
-      {"ListTemplates", {"observer", false}},  {"GetTemplate", {"observer", false}},
-      {"ListOperations", {"observer", false}}, {"FitSPAModel", {"operator", true}},
-      {"SenseStiffness", {"operator", true}},  {"Grasp", {"operator", true}},
-      {"Release", {"operator", true}},         {"SetActiveModel", {"operator", true}},
-      {"ImportTemplate", {"operator", true}},  {"Stop", {"operator", false}},
-      {"AcquireLease", {"operator", false}},   {"RetainLease", {"operator", false}},
-      {"ReturnLease", {"operator", false}},    {"TakeLease", {"admin", false}},
-      {"DeleteModel", {"admin", true}},        {"DeleteProfile", {"admin", true}},
-      {"DeleteTemplate", {"admin", true}},
+      {"GetState", {"observer", false}},         {"GetInfo", {"observer", false}},
+      {"ListModels", {"observer", false}},       {"GetModel", {"observer", false}},
+      {"ListProfiles", {"observer", false}},     {"GetProfile", {"observer", false}},
+      {"ListTemplates", {"observer", false}},    {"GetTemplate", {"observer", false}},
+      {"ListOperations", {"observer", false}},   {"FitSPAModel", {"operator", true}},
+      {"SenseStiffness", {"operator", true}},    {"Grasp", {"operator", true}},
+      {"Release", {"operator", true}},           {"SetActiveModel", {"operator", true}},
+      {"ImportTemplate", {"operator", true}},    {"Stop", {"operator", false}},
+      {"AcquireLease", {"operator", false}},     {"RetainLease", {"operator", false}},
+      {"ReturnLease", {"operator", false}},      {"TakeLease", {"admin", false}},
+      {"DeleteModel", {"admin", true}},          {"DeleteProfile", {"admin", true}},
+      {"DeleteTemplate", {"admin", true}},       {"CalibrateCamera", {"operator", true}},
+      {"FitSPAModelStream", {"operator", true}}, {"SenseStiffnessStream", {"operator", true}},
+      {"GraspStream", {"operator", true}},
   };
   return e;
 }
@@ -56,7 +58,7 @@ std::vector<std::string> service_methods() {
 
 TEST(AccessMatrix, MethodsAreAllListed) {
   const auto methods = service_methods();
-  ASSERT_GE(methods.size(), 23u);
+  ASSERT_GE(methods.size(), 27u);
   for (const auto& m : methods) {
     EXPECT_EQ(expected().count(m), 1u) << m << ": no expected role in this test";
     EXPECT_NE(api::find_rule(m), nullptr) << m << ": no rule in the server's table";
