@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "domain_setup.hpp"
 #include "spg/core/error.hpp"
 #include "spg/core/spa_model.hpp"
 #include "spg/domain/controller.hpp"
@@ -24,15 +25,8 @@ namespace {
 class CalibrateCameraTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    drivers::MockConfig c;
-    c.clock = drivers::MockClockMode::kStepped;
-    driver_ = std::make_unique<drivers::MockDriver>(c);
-    ASSERT_TRUE(driver_->configure().ok);
-    ASSERT_TRUE(driver_->activate().ok);
-    storage_ = std::make_unique<storage::Storage>(":memory:");
-    StoredModel builtin;
-    builtin.model = default_srt_m3064_model();
-    storage_->seed_if_new(builtin, {});
+    driver_ = test_setup::active_stepped_mock(drivers::MockConfig{});
+    storage_ = test_setup::seeded_storage(false);
     settings_.calibration_dir = (dir_ / "calibrations").string();
     ctl_ = std::make_unique<Controller>(settings_, *storage_, *driver_, nullptr);
   }

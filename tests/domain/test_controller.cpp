@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "domain_setup.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/core/spa_model.hpp"
 #include "spg/domain/controller.hpp"
@@ -54,20 +55,9 @@ class DomainTest : public ::testing::Test {
   void SetUp() override {
     drivers::MockConfig c;
     c.time_scale = 100.0;
-    c.clock = drivers::MockClockMode::kStepped;
     c.seed = 5;
-    driver_ = std::make_unique<drivers::MockDriver>(c);
-    ASSERT_TRUE(driver_->configure().ok);
-    ASSERT_TRUE(driver_->activate().ok);
-    storage_ = std::make_unique<storage::Storage>(":memory:");
-    StoredModel builtin;
-    builtin.model = default_srt_m3064_model();
-    builtin.name = "builtin";
-    builtin.source = "builtin";
-    std::vector<StoredTemplate> templates;
-    for (auto& t : parse_compression_csv(read_data("compression_tests.csv")))
-      templates.push_back({std::move(t), "builtin", 0});
-    storage_->seed_if_new(builtin, templates);
+    driver_ = test_setup::active_stepped_mock(c);
+    storage_ = test_setup::seeded_storage(true);
     ctl_ = std::make_unique<Controller>(Settings{}, *storage_, *driver_, &sink_);
   }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "domain_setup.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/core/error.hpp"
 #include "spg/core/spa_model.hpp"
@@ -24,21 +25,10 @@ class GraspRange : public ::testing::Test {
   void start(drivers::MockObject object) {
     drivers::MockConfig c;
     c.time_scale = 100.0;
-    c.clock = drivers::MockClockMode::kStepped;
     c.seed = 11;
     c.object = object;
-    driver_ = std::make_unique<drivers::MockDriver>(c);
-    ASSERT_TRUE(driver_->configure().ok);
-    ASSERT_TRUE(driver_->activate().ok);
-    storage_ = std::make_unique<storage::Storage>(":memory:");
-    StoredModel builtin;
-    builtin.model = default_srt_m3064_model();
-    builtin.name = "builtin";
-    builtin.source = "builtin";
-    std::vector<StoredTemplate> templates;
-    for (auto& t : parse_compression_csv(study_compression_tests_csv()))
-      templates.push_back({std::move(t), "builtin", 0});
-    storage_->seed_if_new(builtin, templates);
+    driver_ = test_setup::active_stepped_mock(c);
+    storage_ = test_setup::seeded_storage(true);
     ctl_ = std::make_unique<Controller>(Settings{}, *storage_, *driver_, nullptr);
     profile_ = ctl_->sense(SenseCommand{}, {}).profile;
   }
