@@ -11,6 +11,8 @@ add_executable(test_security_service fixture.cpp test_access_matrix.cpp test_tls
 target_link_libraries(test_security_service PRIVATE spg_server spg_api GTest::gtest_main
                       gRPC::grpc++ spg_warnings)
 target_compile_definitions(test_security_service PRIVATE SPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# tests/server/raw_call.hpp: the one raw generic call of both suites.
+target_include_directories(test_security_service PRIVATE ${PROJECT_SOURCE_DIR}/tests/server)
 gtest_discover_tests(test_security_service PROPERTIES LABELS integration RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 60)
 

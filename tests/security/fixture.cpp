@@ -2,10 +2,8 @@
 
 #include <unistd.h>
 
-#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 
 namespace spg::security_test {
@@ -49,41 +47,6 @@ Pki::~Pki() {
 
 std::string Pki::token(const std::string& name) const { return read(dir_ / (name + ".token")); }
 std::string Pki::pem(const std::string& file) const { return read(dir_ / file); }
-
-Reply raw_call(const std::shared_ptr<grpc::Channel>& channel, const std::string& method,
-               const Metadata& metadata, const std::string& request) {
-  grpc::GenericStub generic(channel);
-  grpc::ClientContext c;
-  c.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
-  for (const auto& [k, v] : metadata) c.AddMetadata(k, v);
-  grpc::Slice slice(request.data(), request.size());
-  grpc::ByteBuffer in(&slice, 1);
-  grpc::ByteBuffer out;
-  Reply reply;
-  std::mutex m;
-  std::condition_variable cv;
-  bool done = false;
-  generic.UnaryCall(&c, "/spg.v1.Gripper/" + method, grpc::StubOptions(), &in, &out,
-                    [&](grpc::Status s) {
-                      std::lock_guard<std::mutex> lock(m);
-                      reply.status = s;
-                      done = true;
-                      cv.notify_one();
-                    });
-  {
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait(lock, [&] { return done; });
-  }
-  const auto& md = c.GetServerTrailingMetadata();
-  const auto it = md.find("spg-error-bin");
-  if (it != md.end())
-    reply.detail.ParseFromString(std::string(it->second.data(), it->second.size()));
-  std::vector<grpc::Slice> slices;
-  if (reply.status.ok() && out.Dump(&slices).ok())
-    for (const auto& s : slices)
-      reply.response.append(reinterpret_cast<const char*>(s.begin()), s.size());
-  return reply;
-}
 
 Metadata as(const std::string& name, const std::string& lease_id) {
   Metadata md{{"authorization", "Bearer " + Pki::get().token(name)}};

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "raw_call.hpp"
 #include "spg/server/config.hpp"
 #include "spg/server/daemon.hpp"
 #include "spg/v1/error.pb.h"
@@ -40,17 +41,12 @@ class Pki {
   std::filesystem::path dir_;
 };
 
-struct Reply {
-  grpc::Status status;
-  v1::ErrorDetail detail;
-  std::string response;  ///< serialized response (OK only)
-};
+using Reply = test::RawReply;
 
-using Metadata = std::multimap<std::string, std::string>;
+using test::Metadata;
+using test::raw_call;
 
 /// A unary call of /spg.v1.Gripper/<method> with raw request bytes; a 20 s deadline.
-Reply raw_call(const std::shared_ptr<grpc::Channel>& channel, const std::string& method,
-               const Metadata& metadata, const std::string& request = {});
 
 /// Serializes and calls; parses the response into `response` when OK.
 template <class Req, class Resp>

@@ -1,13 +1,10 @@
 // Requests that are not a valid message (garbage bytes, a string field that is not UTF-8) are bad
 // input: INVALID_ARGUMENT, "[MALFORMED_REQUEST] ..." and the ErrorDetail trailer, like every other
 // refusal (issue 14, defect 9). Sent as raw bytes with the generic stub.
-#include <grpcpp/generic/generic_stub.h>
-
-#include <condition_variable>
-#include <mutex>
 #include <string>
 
 #include "google/rpc/error_details.pb.h"
+#include "raw_call.hpp"
 #include "service_fixture.hpp"
 
 namespace spg::server::testing {
@@ -15,42 +12,14 @@ namespace {
 
 using grpc::StatusCode;
 
-struct RawReply {
-  grpc::Status status;
-  v1::ErrorDetail detail;
-  std::string response;  ///< serialized response (OK only)
-};
+using test::RawReply;
 
 class MalformedTest : public ServiceTest {
  protected:
   RawReply raw_call(const std::string& method, const std::string& request) {
-    auto channel = grpc::CreateChannel(daemon_->address(), grpc::InsecureChannelCredentials());
-    grpc::GenericStub generic(channel);
-    grpc::ClientContext c;
-    c.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
-    grpc::Slice slice(request.data(), request.size());
-    grpc::ByteBuffer in(&slice, 1);
-    grpc::ByteBuffer out;
-    RawReply reply;
-    std::mutex m;
-    std::condition_variable cv;
-    bool done = false;
-    generic.UnaryCall(&c, "/spg.v1.Gripper/" + method, grpc::StubOptions(), &in, &out,
-                      [&](grpc::Status s) {
-                        std::lock_guard<std::mutex> lock(m);
-                        reply.status = s;
-                        done = true;
-                        cv.notify_one();
-                      });
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait(lock, [&] { return done; });
-    reply.detail = detail_of(c);
-    std::vector<grpc::Slice> slices;
-    if (reply.status.ok() && out.Dump(&slices).ok()) {
-      for (const auto& s : slices)
-        reply.response.append(reinterpret_cast<const char*>(s.begin()), s.size());
-    }
-    return reply;
+    return test::raw_call(
+        grpc::CreateChannel(daemon_->address(), grpc::InsecureChannelCredentials()), method, {},
+        request);
   }
 
   void expect_malformed(const RawReply& r) {
