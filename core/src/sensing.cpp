@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "model_lack_of_fit.hpp"
 #include "sensing_detail.hpp"
 #include "spg/core/error.hpp"
 #include "text_util.hpp"
@@ -34,6 +35,13 @@ SideForce side_force(const SpaModel& m, double deflection_mm, double pressure_kp
   s.slope_n_per_mm = m.line_at(pressure_kpa).slope_n_per_mm;
   double pi = m.force_pi95_n(deflection_mm, pressure_kpa);
   s.model_sigma_n = pi / kZ95;
+  // What the line's own interval does not see: the calibration's per-pressure systematic (the
+  // lines' scatter about a smooth pressure dependence) and the extrapolation beyond the line's
+  // calibrated deflections (docs/sensing.md, "Uncertainty").
+  const double between = detail::between_pressure_sigma_n(m, deflection_mm);
+  const double beyond = detail::extrapolation_sigma_n(m, deflection_mm, pressure_kpa);
+  s.model_sigma_n =
+      std::sqrt(s.model_sigma_n * s.model_sigma_n + between * between + beyond * beyond);
   // The applied pressure is known to pressure_sigma: dF/dP times it, in the same sigma.
   const double lo = std::max(m.min_pressure_kpa(), pressure_kpa - 1.0);
   const double hi = std::min(m.max_pressure_kpa(), pressure_kpa + 1.0);
@@ -80,8 +88,8 @@ void check_options(const SensingOptions& o) {
       !(o.smoothing_half_width_mm > 0.0) || !std::isfinite(o.smoothing_half_width_mm) ||
       !(v.rest_mm >= 0.0) || !(v.edge_mm >= 0.0) || !(v.scale >= 0.0) ||
       !std::isfinite(v.rest_mm) || !std::isfinite(v.edge_mm) || !(v.scale < 0.5) ||
-      !(v.pressure_kpa >= 0.0) || !std::isfinite(v.pressure_kpa) || o.replicas < 0 ||
-      o.replicas > 100000) {
+      !(v.pressure_kpa >= 0.0) || !std::isfinite(v.pressure_kpa) || !(o.relaxation_share >= 0.0) ||
+      !(o.relaxation_share < 1.0) || o.replicas < 0 || o.replicas > 100000) {
     throw InvalidArgument("INVALID_OPTIONS",
                           "sensing options need a finite sigma >= 0 and a half width > 0");
   }

@@ -6,3 +6,7 @@ target_link_libraries(spg-accuracy-bench PRIVATE spg_accuracy_support spg_warnin
 # Briefly in the suite (2 seeded sweeps a tube); the figures of docs/accuracy.md are from 20.
 add_test(NAME accuracy.bench COMMAND spg-accuracy-bench 2)
 set_tests_properties(accuracy.bench PROPERTIES LABELS bench TIMEOUT 1800)
+add_executable(spg-accuracy-dump dump_steps.cpp)
+target_link_libraries(spg-accuracy-dump PRIVATE spg_accuracy_support spg_warnings)
+add_executable(spg-study-coverage study_coverage.cpp)
+target_link_libraries(spg-study-coverage PRIVATE spg_core spg_test_support spg_warnings)

@@ -40,7 +40,7 @@ struct SensingInput {
 struct VisionSigmas {
   double rest_mm = 0.02;      ///< rest tip position, along the closing axis
   double edge_mm = 0.02;      ///< object edge position (the gap only)
-  double scale = 0.003;       ///< relative error of every length (the stereo calibration)
+  double scale = 0.0085;      ///< relative error of every length (the stereo calibration)
   double pressure_kpa = 0.2;  ///< applied pressure against the step's nominal one (per step)
 };
 
@@ -57,6 +57,10 @@ struct SensingOptions {
   /// Smoothed stiffness: local quadratic least-squares fit of F over delta_O in a window of this
   /// half width (mm), evaluated at each point (documented in docs/sensing.md).
   double smoothing_half_width_mm = 1.0;
+  /// Share of the object's force that may still relax after the capture (its creep during the
+  /// dwell): the sensed slope may exceed the static one by up to this share of it. Enters the
+  /// stiffness interval as a rectangular term (docs/sensing.md, "Uncertainty"); 0: elastic.
+  double relaxation_share = 0.1;
 };
 
 /// One input step after the method's rules.
