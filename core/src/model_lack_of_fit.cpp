@@ -1,5 +1,5 @@
 // The SPA model's errors beyond its per-line prediction interval (model_lack_of_fit.hpp).
-#include "model_lack_of_fit.hpp"
+#include "spg/core/model_lack_of_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "spg/core/stats.hpp"
 
-namespace spg::detail {
+namespace spg {
 namespace {
 
 /// The deflections a line was calibrated on: 0..span (its points evenly cover it).
@@ -93,4 +93,4 @@ double extrapolation_sigma_n(const SpaModel& model, double d, double p) {
   return 0.0;
 }
 
-}  // namespace spg::detail
+}  // namespace spg

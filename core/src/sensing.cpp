@@ -7,9 +7,9 @@
 #include <cmath>
 #include <optional>
 
-#include "model_lack_of_fit.hpp"
 #include "sensing_detail.hpp"
 #include "spg/core/error.hpp"
+#include "spg/core/model_lack_of_fit.hpp"
 #include "text_util.hpp"
 
 namespace spg {
@@ -38,8 +38,8 @@ SideForce side_force(const SpaModel& m, double deflection_mm, double pressure_kp
   // What the line's own interval does not see: the calibration's per-pressure systematic (the
   // lines' scatter about a smooth pressure dependence) and the extrapolation beyond the line's
   // calibrated deflections (docs/sensing.md, "Uncertainty").
-  const double between = detail::between_pressure_sigma_n(m, deflection_mm);
-  const double beyond = detail::extrapolation_sigma_n(m, deflection_mm, pressure_kpa);
+  const double between = between_pressure_sigma_n(m, deflection_mm);
+  const double beyond = extrapolation_sigma_n(m, deflection_mm, pressure_kpa);
   s.model_sigma_n =
       std::sqrt(s.model_sigma_n * s.model_sigma_n + between * between + beyond * beyond);
   // The applied pressure is known to pressure_sigma: dF/dP times it, in the same sigma.

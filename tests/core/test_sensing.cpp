@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "spg/core/error.hpp"
+#include "spg/core/model_lack_of_fit.hpp"
 #include "spg/core/sensing.hpp"
 #include "sweeps.hpp"
 #include "test_data.hpp"
@@ -116,8 +117,13 @@ TEST(Sensing, ForceUncertaintyCombinesPredictionIntervalAndDeflectionSigma) {
     // First order: the model's prediction interval (not the mean line's band) and a sigma. The
     // symmetric deflection averages both tips' per-step errors: sigma / sqrt(2).
     const double sigma = s.pressure_kpa == 30 ? 0.2 : 0.05;
-    const double pi = m.force_pi95_n(s.deflection_mm, s.pressure_kpa);
-    EXPECT_GT(pi, m.force_ci95_n(s.deflection_mm, s.pressure_kpa));
+    const double pi_line = m.force_pi95_n(s.deflection_mm, s.pressure_kpa);
+    EXPECT_GT(pi_line, m.force_ci95_n(s.deflection_mm, s.pressure_kpa));
+    // ... and what the line's interval does not see: the calibration's per-pressure systematic
+    // and the extrapolation beyond the line's calibrated deflections.
+    const double pi = std::hypot(
+        pi_line, 1.959964 * std::hypot(between_pressure_sigma_n(m, s.deflection_mm),
+                                       extrapolation_sigma_n(m, s.deflection_mm, s.pressure_kpa)));
     const double a = m.line_at(s.pressure_kpa).slope_n_per_mm;
     const double expect = std::sqrt(pi * pi + std::pow(1.959964 * a * sigma, 2));
     EXPECT_NEAR(s.force_ci95_n, expect, 1e-6) << s.pressure_kpa;
@@ -248,6 +254,32 @@ TEST(Sensing, BadInputHasStableReasons) {
   in.samples[4].symmetric_deflection_mm = kNaN;
   const StiffnessProfile p = sense_stiffness(in, gm);
   EXPECT_EQ(p.steps[4].reason, "NO_DEFLECTION");
+}
+
+TEST(Sensing, ModelLackOfFitTermsByHand) {
+  // Ten lines of equal slope whose intercepts follow a straight line in pressure plus +-10 mN
+  // alternating, without bands: each triple's pseudo-residual is 0.5 (d_(i-1) + d_(i+1)) - d_i =
+  // -+20 mN, weight 1 / (0.25 + 0.25 + 1) = 2/3, so sigma^2 = 2/3 * 0.02^2: 16.33 mN.
+  std::vector<SpaLine> lines;
+  for (int i = 0; i < 10; ++i) {
+    SpaLine l;
+    l.pressure_kpa = 10.0 * (i + 1);
+    l.slope_n_per_mm = -0.03;
+    l.intercept_n = 0.2 * (i + 1) + (i % 2 == 0 ? 0.01 : -0.01);
+    l.rmse_n = 0.01;
+    l.points_used = 41;
+    l.mean_deflection_mm = 4.0;
+    lines.push_back(l);
+  }
+  SpaModel alternating(lines);
+  EXPECT_NEAR(between_pressure_sigma_n(alternating, 3.0), std::sqrt(2.0 / 3.0) * 0.02, 1e-9);
+  // Without the offsets (a dependence linear in pressure) nothing is left.
+  for (SpaLine& l : lines) l.intercept_n = 0.2 * l.pressure_kpa / 10.0;
+  EXPECT_NEAR(between_pressure_sigma_n(SpaModel(lines), 3.0), 0.0, 1e-12);
+  // Extrapolation: span 2 x 4 mm = 8 mm; at 9 mm, c = 6 sqrt(5) 0.01 / 64, c (8 * 1 + 1).
+  const SpaModel m(lines);
+  EXPECT_EQ(extrapolation_sigma_n(m, 7.9, 50.0), 0.0);
+  EXPECT_NEAR(extrapolation_sigma_n(m, 9.0, 50.0), 6.0 * std::sqrt(5.0) * 0.01 / 64.0 * 9.0, 1e-12);
 }
 
 }  // namespace spg

@@ -1,10 +1,10 @@
 #pragma once
-// Private to sensing: the SPA model's errors that its per-line prediction interval does not see
+// The SPA model's errors that its per-line prediction interval does not see
 // (docs/sensing.md, "Uncertainty"): the lines' scatter about a smooth pressure dependence and
 // their extrapolation beyond the deflections each line was calibrated on.
 #include "spg/core/spa_model.hpp"
 
-namespace spg::detail {
+namespace spg {
 
 /// 1-sigma by which the calibrated lines, evaluated at this deflection, scatter about a smooth
 /// dependence on pressure beyond what their own bands explain (a per-pressure systematic of the
@@ -20,4 +20,4 @@ double between_pressure_sigma_n(const SpaModel& model, double deflection_mm);
 /// like the lines.
 double extrapolation_sigma_n(const SpaModel& model, double deflection_mm, double pressure_kpa);
 
-}  // namespace spg::detail
+}  // namespace spg
