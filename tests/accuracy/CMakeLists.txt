@@ -10,3 +10,9 @@ add_executable(spg-accuracy-dump dump_steps.cpp)
 target_link_libraries(spg-accuracy-dump PRIVATE spg_accuracy_support spg_warnings)
 add_executable(spg-study-coverage study_coverage.cpp)
 target_link_libraries(spg-study-coverage PRIVATE spg_core spg_test_support spg_warnings)
+# Coverage of the 95 % intervals against the mock's truth (8 seeded sweeps a tube, about 40 s).
+add_executable(spg_accuracy_test_coverage test_coverage.cpp)
+target_link_libraries(spg_accuracy_test_coverage PRIVATE spg_accuracy_support GTest::gtest_main
+  spg_warnings)
+add_test(NAME accuracy.coverage COMMAND spg_accuracy_test_coverage)
+set_tests_properties(accuracy.coverage PROPERTIES LABELS integration TIMEOUT 600)

@@ -13,16 +13,17 @@ int main(int argc, char** argv) {
   std::printf(
       "tube,seed,pressure_kpa,deflection_mm,deflection_true_mm,force_n,force_true_n,force_ci95_n,"
       "deformation_mm,deformation_true_mm,deformation_ci95_mm,stiffness,stiffness_true,"
-      "stiffness_ci95,gap_mm,gap_true_mm\n");
+      "stiffness_ci95,gap_mm,gap_true_mm,stiffness_resolved\n");
   for (const Tube& tube : study_tubes()) {
     for (unsigned s = first; s < first + seeds; ++s) {
       const SweepRun run = sense_once(tube, s);
       for (const StepError& e : run.steps) {
-        std::printf("%s,%u,%g,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
-                    tube.name.c_str(), s, e.pressure_kpa, e.deflection_mm, e.deflection_true_mm,
-                    e.force_n, e.force_true_n, e.force_ci95_n, e.deformation_mm,
-                    e.deformation_true_mm, e.deformation_ci95_mm, e.stiffness_n_per_mm,
-                    e.stiffness_true_n_per_mm, e.stiffness_ci95, run.gap_mm, run.gap_true_mm);
+        std::printf(
+            "%s,%u,%g,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+            tube.name.c_str(), s, e.pressure_kpa, e.deflection_mm, e.deflection_true_mm, e.force_n,
+            e.force_true_n, e.force_ci95_n, e.deformation_mm, e.deformation_true_mm,
+            e.deformation_ci95_mm, e.stiffness_n_per_mm, e.stiffness_true_n_per_mm,
+            e.stiffness_ci95, run.gap_mm, run.gap_true_mm, e.stiffness_resolved_true_n_per_mm);
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "spg/core/planner.hpp"
+#include "spg/core/study_tables.hpp"
 #include "spg/procedures/grasp_loop.hpp"
 #include "spg/procedures/motion.hpp"
 #include "spg/procedures/sweep.hpp"
@@ -85,6 +86,7 @@ SweepRun sense_once(const Tube& tube, unsigned seed) {
     e.stiffness_n_per_mm = s.smoothed_stiffness_n_per_mm;
     e.stiffness_true_n_per_mm = mean2(t.left.stiffness_n_per_mm, t.right.stiffness_n_per_mm);
     e.stiffness_ci95 = 1.959963984540054 * s.stiffness_sigma_n_per_mm;
+    e.stiffness_resolved_true_n_per_mm = resolved_static_stiffness(tube, e.deformation_true_mm);
     run.steps.push_back(e);
   }
   return run;
@@ -124,6 +126,43 @@ GraspRun grasp_once(const Tube& tube, unsigned seed, bool force_target, double f
   out.iterations = static_cast<int>(run.iterations.size());
   out.converged = run.outcome == procedures::GraspOutcome::kConverged;
   return out;
+}
+
+double resolved_static_stiffness(const Tube& tube, double x0, double h) {
+  static const std::vector<StiffnessTemplate> tables =
+      parse_compression_csv(study_compression_tests_csv());
+  const StiffnessTemplate* t = nullptr;
+  for (const StiffnessTemplate& c : tables) {
+    if (c.label == tube.name) t = &c;
+  }
+  if (t == nullptr || t->points.size() < 12) return kNaN;
+  std::vector<double> d{0.0}, f{0.0};
+  for (const TemplatePoint& p : t->points) {
+    d.push_back(p.deformation_mm);
+    f.push_back(std::max(f.back(), p.force_n));
+  }
+  const std::size_t n = d.size();
+  const double tail = (f[n - 1] - f[n - 11]) / (d[n - 1] - d[n - 11]);
+  const auto backbone = [&](double x) {
+    if (x >= d.back()) return f.back() + tail * (x - d.back());
+    const auto i = static_cast<std::size_t>(std::upper_bound(d.begin(), d.end(), x) - d.begin());
+    return f[i - 1] + (x - d[i - 1]) / (d[i] - d[i - 1]) * (f[i] - f[i - 1]);
+  };
+  // Normal equations of F = c0 + c1 u + c2 u^2, u = x - x0 (Cramer's rule, 3x3).
+  double s[5] = {0, 0, 0, 0, 0}, b[3] = {0, 0, 0};
+  for (double x = std::max(0.0, x0 - h); x <= x0 + h + 1e-9; x += 0.01) {
+    const double u = x - x0, y = backbone(x);
+    double p = 1.0;
+    for (int k = 0; k < 5; ++k, p *= u) s[k] += p;
+    b[0] += y, b[1] += y * u, b[2] += y * u * u;
+  }
+  const auto det = [](double a, double b2, double c, double d2, double e, double f2, double g,
+                      double h2, double i) {
+    return a * (e * i - f2 * h2) - b2 * (d2 * i - f2 * g) + c * (d2 * h2 - e * g);
+  };
+  const double m = det(s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4]);
+  const double m1 = det(s[0], b[0], s[2], s[1], b[1], s[3], s[2], b[2], s[4]);
+  return m1 / m;
 }
 
 std::vector<StiffnessTemplate> mock_templates() {

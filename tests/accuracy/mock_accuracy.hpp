@@ -30,7 +30,16 @@ struct StepError {
   double force_n = 0.0, force_true_n = 0.0, force_ci95_n = kNaN;
   double deformation_mm = 0.0, deformation_true_mm = 0.0, deformation_ci95_mm = kNaN;
   double stiffness_n_per_mm = 0.0, stiffness_true_n_per_mm = 0.0, stiffness_ci95 = kNaN;
+  /// The static stiffness at the method's resolution: the slope at the true deformation of a
+  /// least-squares quadratic over +-1 mm (the sensing window) of the tube's static curve sampled
+  /// every 0.01 mm (resolved_static_stiffness).
+  double stiffness_resolved_true_n_per_mm = 0.0;
 };
+
+/// Slope at x of the least-squares quadratic through the tube's static curve (the study's
+/// compression table, running maximum, linear beyond 6 mm with the last 1 mm slope: the mock's
+/// backbone) sampled every 0.01 mm over [max(0, x - h), x + h].
+double resolved_static_stiffness(const Tube& tube, double x_mm, double half_width_mm = 1.0);
 
 struct SweepRun {
   StiffnessProfile profile;
