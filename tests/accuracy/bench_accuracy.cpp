@@ -12,9 +12,12 @@ using namespace spg::accuracy;
 
 namespace {
 
-void row(const char* what, const Spread& s, double covered, const char* unit) {
-  std::printf("  %-12s median %8.4f  p95 %8.4f %-5s (n=%3zu)  95%% interval covers %5.1f %%\n",
-              what, s.median, s.p95, unit, s.n, 100.0 * covered);
+void row(const char* what, const Spread& s, double covered, const char* unit,
+         double mean_half_width = -1.0) {
+  std::printf("  %-12s median %8.4f  p95 %8.4f %-5s (n=%3zu)  95%% interval covers %5.1f %%", what,
+              s.median, s.p95, unit, s.n, 100.0 * covered);
+  if (mean_half_width >= 0.0) std::printf(", mean half width %.4f", mean_half_width);
+  std::printf("\n");
 }
 
 double coverage(const std::vector<double>& err, const std::vector<double>& ci) {
@@ -45,7 +48,7 @@ int main(int argc, char** argv) {
       seeds);
   const std::vector<spg::StiffnessTemplate> templates = mock_templates();
   for (const Tube& tube : study_tubes()) {
-    std::vector<double> ef, cf, ed, cd, ek, ck, rel, edefl, egap;
+    std::vector<double> ef, cf, ed, cd, ek, ck, ekr, rel, edefl, egap;
     unsigned first = 0;
     for (unsigned s = 1; s <= seeds; ++s) {
       const SweepRun run = sense_once(tube, 1000 + s);
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
         cd.push_back(e.deformation_ci95_mm);
         ek.push_back(e.stiffness_n_per_mm - e.stiffness_true_n_per_mm);
         ck.push_back(e.stiffness_ci95);
+        ekr.push_back(e.stiffness_n_per_mm - e.stiffness_resolved_true_n_per_mm);
         if (e.force_true_n > 0.05) rel.push_back((e.force_n - e.force_true_n) / e.force_true_n);
       }
     }
@@ -68,10 +72,11 @@ int main(int argc, char** argv) {
         "  vision: deflection error RMS %.4f mm (mean %+.4f), gap error RMS %.4f mm (mean "
         "%+.4f)\n",
         rms(edefl), mean(edefl), rms(egap), mean(egap));
-    row("force", spread_of(ef), coverage(ef, cf), "N");
+    row("force", spread_of(ef), coverage(ef, cf), "N", mean(cf));
     row("force (rel)", spread_of(rel), 0.0, "");
-    row("deformation", spread_of(ed), coverage(ed, cd), "mm");
-    row("stiffness", spread_of(ek), coverage(ek, ck), "N/mm");
+    row("deformation", spread_of(ed), coverage(ed, cd), "mm", mean(cd));
+    row("stiffness", spread_of(ek), coverage(ek, ck), "N/mm", mean(ck));
+    row("k resolved", spread_of(ekr), coverage(ekr, ck), "N/mm", mean(ck));
     for (bool force : {true, false}) {
       std::vector<double> err;
       int converged = 0;
