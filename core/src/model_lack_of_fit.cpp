@@ -21,7 +21,9 @@ double span_mm(const SpaModel& m, const SpaLine& l) {
 double t975(int dof) {
   static const std::vector<double> table = [] {
     std::vector<double> t(201, 0.0);
-    for (int k = 1; k <= 200; ++k) t[static_cast<std::size_t>(k)] = student_t_quantile(0.975, k);
+    for (int k = 1; k <= 200; ++k) {
+      t[static_cast<std::size_t>(k)] = student_t_quantile(0.975, k);
+    }
     return t;
   }();
   return dof >= 1 && dof <= 200 ? table[static_cast<std::size_t>(dof)] : 1.959963984540054;
@@ -40,7 +42,9 @@ double band_variance(const SpaLine& l, double d) {
 double line_extrapolation_sigma(const SpaModel& m, const SpaLine& l, double d) {
   const double span = span_mm(m, l);
   const double e = d - span;
-  if (!(e > 0.0) || !(l.rmse_n > 0.0) || !(span > 0.0)) return 0.0;
+  if (!(e > 0.0) || !(l.rmse_n > 0.0) || !(span > 0.0)) {
+    return 0.0;
+  }
   const double c = 6.0 * std::sqrt(5.0) * l.rmse_n / (span * span);
   return c * (span * e + e * e);
 }
@@ -50,12 +54,18 @@ double line_extrapolation_sigma(const SpaModel& m, const SpaLine& l, double d) {
 double between_pressure_sigma_n(const SpaModel& model, double d) {
   std::vector<const SpaLine*> usable;
   double widest = 0.0;
-  for (const SpaLine& l : model.lines()) widest = std::max(widest, span_mm(model, l));
+  for (const SpaLine& l : model.lines()) {
+    widest = std::max(widest, span_mm(model, l));
+  }
   const double reach = std::min(d, widest);
   for (const SpaLine& l : model.lines()) {
-    if (span_mm(model, l) >= reach) usable.push_back(&l);
+    if (span_mm(model, l) >= reach) {
+      usable.push_back(&l);
+    }
   }
-  if (usable.size() < 3) return 0.0;
+  if (usable.size() < 3) {
+    return 0.0;
+  }
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 1; i + 1 < usable.size(); ++i) {
@@ -79,9 +89,15 @@ double between_pressure_sigma_n(const SpaModel& model, double d) {
 
 double extrapolation_sigma_n(const SpaModel& model, double d, double p) {
   const auto& lines = model.lines();
-  if (lines.empty()) return 0.0;
-  if (p <= lines.front().pressure_kpa) return line_extrapolation_sigma(model, lines.front(), d);
-  if (p >= lines.back().pressure_kpa) return line_extrapolation_sigma(model, lines.back(), d);
+  if (lines.empty()) {
+    return 0.0;
+  }
+  if (p <= lines.front().pressure_kpa) {
+    return line_extrapolation_sigma(model, lines.front(), d);
+  }
+  if (p >= lines.back().pressure_kpa) {
+    return line_extrapolation_sigma(model, lines.back(), d);
+  }
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (p <= lines[i].pressure_kpa) {
       const double t =

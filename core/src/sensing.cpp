@@ -171,10 +171,14 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
     st.reason = why;
     return st;
   };
-  if (!s.valid) return reject(s.reason.empty() ? "INVALID_FRAME" : s.reason);
+  if (!s.valid) {
+    return reject(s.reason.empty() ? "INVALID_FRAME" : s.reason);
+  }
   double dl = kNaN, dr = kNaN;
   if (r.per_side) {
-    if (!have_sides) return reject("NO_DEFLECTION");
+    if (!have_sides) {
+      return reject("NO_DEFLECTION");
+    }
     dl = s.left_deflection_mm;
     dr = s.right_deflection_mm;
     st.deflection_mm = 0.5 * (dl + dr);
@@ -183,22 +187,30 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
         std::isfinite(s.symmetric_deflection_mm)
             ? s.symmetric_deflection_mm
             : (have_sides ? 0.5 * (s.left_deflection_mm + s.right_deflection_mm) : kNaN);
-    if (!std::isfinite(st.deflection_mm)) return reject("NO_DEFLECTION");
+    if (!std::isfinite(st.deflection_mm)) {
+      return reject("NO_DEFLECTION");
+    }
     dl = dr = st.deflection_mm;
   }
   // The method's rules: no contact at or below the gap, no model beyond 10 mm.
   const double gl = r.per_side ? r.left_gap_mm : r.gap_mm;
   const double gr = r.per_side ? r.right_gap_mm : r.gap_mm;
-  if (dl <= gl || dr <= gr) return reject("NO_CONTACT");
-  if (dl > SpaModel::kMaxDeflectionMm || dr > SpaModel::kMaxDeflectionMm)
+  if (dl <= gl || dr <= gr) {
+    return reject("NO_CONTACT");
+  }
+  if (dl > SpaModel::kMaxDeflectionMm || dr > SpaModel::kMaxDeflectionMm) {
     return reject("OUT_OF_MODEL");
+  }
   if (s.pressure_kpa < std::max(r.left.min_pressure_kpa(), r.right.min_pressure_kpa()) ||
-      s.pressure_kpa > std::min(r.left.max_pressure_kpa(), r.right.max_pressure_kpa()))
+      s.pressure_kpa > std::min(r.left.max_pressure_kpa(), r.right.max_pressure_kpa())) {
     return reject("PRESSURE_OUT_OF_MODEL");
+  }
   const SideForce fl = side_force(r.left, dl, s.pressure_kpa, sigma, r.pressure_sigma_kpa);
   const SideForce fr = side_force(r.right, dr, s.pressure_kpa, sigma, r.pressure_sigma_kpa);
   // Beyond the free deflection the model says the tip cannot push.
-  if (fl.force_n <= 0.0 || fr.force_n <= 0.0) return reject("NO_FORCE");
+  if (fl.force_n <= 0.0 || fr.force_n <= 0.0) {
+    return reject("NO_FORCE");
+  }
   st.deformation_mm = 0.5 * ((dl - gl) + (dr - gr));
   // model_z: a Monte Carlo replica's draw of the model's prediction error (shared by the sides).
   st.force_n =
@@ -219,7 +231,9 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
                                         : kNaN);
     st.left_force_n = l2;
     st.right_force_n = r2;
-    if (std::isfinite(l2) && std::isfinite(r2)) st.force_mismatch_n = std::fabs(l2 - r2);
+    if (std::isfinite(l2) && std::isfinite(r2)) {
+      st.force_mismatch_n = std::fabs(l2 - r2);
+    }
   }
   st.accepted = true;
   Node n;

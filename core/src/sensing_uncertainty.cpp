@@ -19,13 +19,17 @@ struct Moments {
   double sum = 0.0, sum2 = 0.0;
   int n = 0;
   void add(double v) {
-    if (!std::isfinite(v)) return;
+    if (!std::isfinite(v)) {
+      return;
+    }
     sum += v;
     sum2 += v * v;
     ++n;
   }
   double sd() const {
-    if (n < 2) return kNaN;
+    if (n < 2) {
+      return kNaN;
+    }
     const double m = sum / n;
     return std::sqrt(std::max(0.0, (sum2 - n * m * m) / (n - 1)));
   }
@@ -62,15 +66,19 @@ void add_stiffness_resolution(StiffnessProfile& prof, const std::vector<double>&
     const double x0 = curve[c].deformation_mm;
     const double k = curve[c].stiffness_n_per_mm;
     std::vector<std::size_t> idx(curve.size());
-    for (std::size_t q = 0; q < idx.size(); ++q) idx[q] = q;
+    for (std::size_t q = 0; q < idx.size(); ++q) {
+      idx[q] = q;
+    }
     std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
       return std::fabs(curve[a].deformation_mm - x0) < std::fabs(curve[b].deformation_mm - x0);
     });
     double spread = 0.0;
     int n = 0;
     for (std::size_t q = 0; q < idx.size(); ++q) {
-      if (q >= 3 && std::fabs(curve[idx[q]].deformation_mm - x0) > options.smoothing_half_width_mm)
+      if (q >= 3 &&
+          std::fabs(curve[idx[q]].deformation_mm - x0) > options.smoothing_half_width_mm) {
         break;
+      }
       const double d = curve[idx[q]].local_stiffness_n_per_mm - k;
       spread += d * d - var_of(idx[q]);
       ++n;
@@ -83,7 +91,9 @@ void add_stiffness_resolution(StiffnessProfile& prof, const std::vector<double>&
   }
   for (std::size_t c = 0; c < curve.size(); ++c) {
     curve[c].stiffness_sigma_n_per_mm = sigma[c];
-    if (step_of[c] != SIZE_MAX) prof.steps[step_of[c]].stiffness_sigma_n_per_mm = sigma[c];
+    if (step_of[c] != SIZE_MAX) {
+      prof.steps[step_of[c]].stiffness_sigma_n_per_mm = sigma[c];
+    }
   }
 }
 
@@ -131,7 +141,9 @@ void monte_carlo_intervals(StiffnessProfile& prof, const std::vector<SweepSample
       continue;  // no contact in this replica: it says nothing about the steps
     }
     for (std::size_t i = 0; i < n; ++i) {
-      if (!p.steps[i].accepted || !prof.steps[i].accepted) continue;
+      if (!p.steps[i].accepted || !prof.steps[i].accepted) {
+        continue;
+      }
       force[i].add(p.steps[i].force_n);
       deformation[i].add(p.steps[i].deformation_mm);
       stiffness[i].add(p.steps[i].smoothed_stiffness_n_per_mm);
@@ -141,7 +153,9 @@ void monte_carlo_intervals(StiffnessProfile& prof, const std::vector<SweepSample
   const int enough = std::max(10, options.replicas / 4);
   for (std::size_t i = 0; i < n; ++i) {
     ProfileStep& st = prof.steps[i];
-    if (!st.accepted || force[i].n < enough) continue;
+    if (!st.accepted || force[i].n < enough) {
+      continue;
+    }
     st.force_ci95_n = kZ95 * force[i].sd();
     st.deformation_ci95_mm = kZ95 * deformation[i].sd();
     st.stiffness_sigma_n_per_mm = stiffness[i].sd();

@@ -16,25 +16,33 @@ void row(const char* what, const Spread& s, double covered, const char* unit,
          double mean_half_width = -1.0) {
   std::printf("  %-12s median %8.4f  p95 %8.4f %-5s (n=%3zu)  95%% interval covers %5.1f %%", what,
               s.median, s.p95, unit, s.n, 100.0 * covered);
-  if (mean_half_width >= 0.0) std::printf(", mean half width %.4f", mean_half_width);
+  if (mean_half_width >= 0.0) {
+    std::printf(", mean half width %.4f", mean_half_width);
+  }
   std::printf("\n");
 }
 
 double coverage(const std::vector<double>& err, const std::vector<double>& ci) {
   std::size_t in = 0;
-  for (std::size_t i = 0; i < err.size(); ++i) in += std::fabs(err[i]) <= ci[i];
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    in += std::fabs(err[i]) <= ci[i];
+  }
   return err.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(err.size());
 }
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;
-  for (double x : v) s += x;
+  for (double x : v) {
+    s += x;
+  }
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
 double rms(const std::vector<double>& v) {
   double s = 0.0;
-  for (double x : v) s += x * x;
+  for (double x : v) {
+    s += x * x;
+  }
   return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
 }
 
@@ -63,7 +71,9 @@ int main(int argc, char** argv) {
         ek.push_back(e.stiffness_n_per_mm - e.stiffness_true_n_per_mm);
         ck.push_back(e.stiffness_ci95);
         ekr.push_back(e.stiffness_n_per_mm - e.stiffness_resolved_true_n_per_mm);
-        if (e.force_true_n > 0.05) rel.push_back((e.force_n - e.force_true_n) / e.force_true_n);
+        if (e.force_true_n > 0.05) {
+          rel.push_back((e.force_n - e.force_true_n) / e.force_true_n);
+        }
       }
     }
     std::printf("%s: classified as %s (templates from the mock's compression tests) in %u of %u\n",

@@ -52,8 +52,9 @@ StiffnessProfile sweep_and_sense(drivers::MockDriver& d, const vision::StereoPip
       owner.perform("accuracy sweep", "op-acc", {}, [&](procedures::Motion& m) {
         return procedures::run_sweep(m, pipeline, procedures::SweepPlan{},
                                      [&](const procedures::SweepProgress& p) {
-                                       if (truth && p.phase == "capture")
+                                       if (truth && p.phase == "capture") {
                                          (*truth)[p.pressure_kpa] = d.truth();
+                                       }
                                      });
       });
   const GripperModel model{default_srt_m3064_model(), default_srt_m3064_model()};
@@ -71,7 +72,9 @@ SweepRun sense_once(const Tube& tube, unsigned seed) {
   run.gap_mm = run.profile.gap_mm;
   run.gap_true_mm = tube.gap_mm;
   for (const ProfileStep& s : run.profile.steps) {
-    if (!s.accepted) continue;
+    if (!s.accepted) {
+      continue;
+    }
     const drivers::MockTruth& t = truth.at(s.pressure_kpa);
     StepError e;
     e.pressure_kpa = s.pressure_kpa;
@@ -133,9 +136,13 @@ double resolved_static_stiffness(const Tube& tube, double x0, double h) {
       parse_compression_csv(study_compression_tests_csv());
   const StiffnessTemplate* t = nullptr;
   for (const StiffnessTemplate& c : tables) {
-    if (c.label == tube.name) t = &c;
+    if (c.label == tube.name) {
+      t = &c;
+    }
   }
-  if (t == nullptr || t->points.size() < 12) return kNaN;
+  if (t == nullptr || t->points.size() < 12) {
+    return kNaN;
+  }
   std::vector<double> d{0.0}, f{0.0};
   for (const TemplatePoint& p : t->points) {
     d.push_back(p.deformation_mm);
@@ -144,7 +151,9 @@ double resolved_static_stiffness(const Tube& tube, double x0, double h) {
   const std::size_t n = d.size();
   const double tail = (f[n - 1] - f[n - 11]) / (d[n - 1] - d[n - 11]);
   const auto backbone = [&](double x) {
-    if (x >= d.back()) return f.back() + tail * (x - d.back());
+    if (x >= d.back()) {
+      return f.back() + tail * (x - d.back());
+    }
     const auto i = static_cast<std::size_t>(std::upper_bound(d.begin(), d.end(), x) - d.begin());
     return f[i - 1] + (x - d[i - 1]) / (d[i] - d[i - 1]) * (f[i] - f[i - 1]);
   };
@@ -153,7 +162,9 @@ double resolved_static_stiffness(const Tube& tube, double x0, double h) {
   for (double x = std::max(0.0, x0 - h); x <= x0 + h + 1e-9; x += 0.01) {
     const double u = x - x0, y = backbone(x);
     double p = 1.0;
-    for (int k = 0; k < 5; ++k, p *= u) s[k] += p;
+    for (int k = 0; k < 5; ++k, p *= u) {
+      s[k] += p;
+    }
     b[0] += y, b[1] += y * u, b[2] += y * u * u;
   }
   const auto det = [](double a, double b2, double c, double d2, double e, double f2, double g,
@@ -167,16 +178,21 @@ double resolved_static_stiffness(const Tube& tube, double x0, double h) {
 
 std::vector<StiffnessTemplate> mock_templates() {
   std::vector<StiffnessTemplate> out;
-  for (const Tube& t : study_tubes())
+  for (const Tube& t : study_tubes()) {
     out.push_back(drivers::simulated_compression_test(mock_config(t, 1)));
+  }
   return out;
 }
 
 Spread spread_of(std::vector<double> v) {
   Spread s;
   s.n = v.size();
-  if (v.empty()) return s;
-  for (double& x : v) x = std::fabs(x);
+  if (v.empty()) {
+    return s;
+  }
+  for (double& x : v) {
+    x = std::fabs(x);
+  }
   std::sort(v.begin(), v.end());
   const auto q = [&](double p) {
     const double pos = p * static_cast<double>(v.size() - 1);

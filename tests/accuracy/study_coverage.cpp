@@ -20,7 +20,9 @@ SensingInput sweep(const std::string& tube, double gap_mm, double length_scale =
   in.left_gap_mm = in.right_gap_mm = length_scale * gap_mm;
   const test::CsvTable t = test::read_data_csv("sensing_sweeps.csv");
   for (size_t r = 0; r < t.size(); ++r) {
-    if (t.cell(r, "sample") != tube) continue;
+    if (t.cell(r, "sample") != tube) {
+      continue;
+    }
     SweepSample s;
     s.pressure_kpa = t.number(r, "pressure_kpa");
     s.symmetric_deflection_mm = length_scale * t.number(r, "delta_s_mm");
@@ -30,7 +32,9 @@ SensingInput sweep(const std::string& tube, double gap_mm, double length_scale =
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
+  if (v.empty()) {
+    return NAN;
+  }
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -52,9 +56,13 @@ Row compare(const std::string& tube, double gap_mm, const GripperModel& model, i
   std::vector<double> rel, ratio;
   double sum2 = 0.0;
   for (const ProfileStep& s : p.steps) {
-    if (!s.accepted) continue;
+    if (!s.accepted) {
+      continue;
+    }
     const double ref = c.at(s.deformation_mm);
-    if (!std::isfinite(ref) || !(ref > 0.0)) continue;
+    if (!std::isfinite(ref) || !(ref > 0.0)) {
+      continue;
+    }
     ++row.steps;
     row.covered += std::fabs(scale * s.force_n - ref) <= scale * s.force_ci95_n;
     rel.push_back((scale * s.force_n - ref) / ref);

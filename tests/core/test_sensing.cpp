@@ -75,7 +75,9 @@ TEST(Sensing, AllSamplesSenseWithBothModels) {
     for (const auto& name : test::sample_names()) {
       const StiffnessProfile p = sense_stiffness(test::published_sweep(name), test::symmetric(m));
       std::printf("%-6s %-26s:", name.c_str(), m.name().c_str());
-      for (const auto& c : p.curve) std::printf(" (%.2f,%.3f)", c.deformation_mm, c.force_n);
+      for (const auto& c : p.curve) {
+        std::printf(" (%.2f,%.3f)", c.deformation_mm, c.force_n);
+      }
       std::printf("\n");
       for (std::size_t i = 1; i < p.curve.size(); ++i) {
         EXPECT_GE(p.curve[i].deformation_mm, p.curve[i - 1].deformation_mm);
@@ -113,7 +115,9 @@ TEST(Sensing, ForceUncertaintyCombinesPredictionIntervalAndDeflectionSigma) {
   const StiffnessProfile mc = sense_stiffness(in, test::symmetric(m), o);
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
     const ProfileStep& s = p.steps[i];
-    if (!s.accepted) continue;
+    if (!s.accepted) {
+      continue;
+    }
     // First order: the model's prediction interval (not the mean line's band) and a sigma. The
     // symmetric deflection averages both tips' per-step errors: sigma / sqrt(2).
     const double sigma = s.pressure_kpa == 30 ? 0.2 : 0.05;
@@ -140,7 +144,9 @@ TEST(Sensing, ForceUncertaintyCombinesPredictionIntervalAndDeflectionSigma) {
   const StiffnessProfile shared = sense_stiffness(in, test::symmetric(m), rest);
   int wider = 0, accepted = 0;
   for (std::size_t i = 0; i < shared.steps.size(); ++i) {
-    if (!shared.steps[i].accepted || !mc.steps[i].accepted) continue;
+    if (!shared.steps[i].accepted || !mc.steps[i].accepted) {
+      continue;
+    }
     ++accepted;
     // Same seed, same draws: only the rest term differs.
     wider += shared.steps[i].force_ci95_n > mc.steps[i].force_ci95_n;
@@ -163,7 +169,9 @@ TEST(Sensing, ForceUncertaintyCombinesPredictionIntervalAndDeflectionSigma) {
 TEST(Sensing, PerSideUsesEachSideAndReportsTheMismatch) {
   const SpaModel pub = test::published_model();
   std::vector<SpaLine> weaker = pub.lines();
-  for (auto& l : weaker) l.intercept_n *= 0.9;  // the right SPA pushes 10 % less
+  for (auto& l : weaker) {
+    l.intercept_n *= 0.9;  // the right SPA pushes 10 % less
+  }
   const GripperModel gm{pub, SpaModel(weaker, "weaker")};
   SensingInput in;
   in.left_gap_mm = 1.2;
@@ -229,7 +237,9 @@ TEST(Sensing, BadInputHasStableReasons) {
   in.samples.clear();
   EXPECT_EQ(fp_reason(in, gm), "EMPTY_SWEEP");
   in = good;
-  for (auto& s : in.samples) s.symmetric_deflection_mm = 0.5;  // never beyond G = 1.403
+  for (auto& s : in.samples) {
+    s.symmetric_deflection_mm = 0.5;  // never beyond G = 1.403
+  }
   EXPECT_EQ(fp_reason(in, gm), "NO_CONTACT");
   in = good;
   in.left_gap_mm = in.right_gap_mm = kNaN;
@@ -274,7 +284,9 @@ TEST(Sensing, ModelLackOfFitTermsByHand) {
   SpaModel alternating(lines);
   EXPECT_NEAR(between_pressure_sigma_n(alternating, 3.0), std::sqrt(2.0 / 3.0) * 0.02, 1e-9);
   // Without the offsets (a dependence linear in pressure) nothing is left.
-  for (SpaLine& l : lines) l.intercept_n = 0.2 * l.pressure_kpa / 10.0;
+  for (SpaLine& l : lines) {
+    l.intercept_n = 0.2 * l.pressure_kpa / 10.0;
+  }
   EXPECT_NEAR(between_pressure_sigma_n(SpaModel(lines), 3.0), 0.0, 1e-12);
   // Extrapolation: span 2 x 4 mm = 8 mm; at 9 mm, c = 6 sqrt(5) 0.01 / 64, c (8 * 1 + 1).
   const SpaModel m(lines);
