@@ -22,8 +22,9 @@ inline SensingInput published_sweep(const std::string& sample) {
   in.object_width_mm = samples.number(row, "measured_od_mm");
   const CsvTable sweeps = read_data_csv("sensing_sweeps.csv");
   for (size_t r = 0; r < sweeps.size(); ++r) {
-    if (sweeps.cell(r, "sample") != sample) { continue;
-}
+    if (sweeps.cell(r, "sample") != sample) {
+      continue;
+    }
     SweepSample s;
     s.pressure_kpa = sweeps.number(r, "pressure_kpa");
     s.symmetric_deflection_mm = sweeps.number(r, "delta_s_mm");
