@@ -9,6 +9,7 @@
 
 #include "sensing_detail.hpp"
 #include "spg/core/error.hpp"
+#include "spg/core/model_lack_of_fit.hpp"
 #include "text_util.hpp"
 
 namespace spg {
@@ -34,6 +35,13 @@ SideForce side_force(const SpaModel& m, double deflection_mm, double pressure_kp
   s.slope_n_per_mm = m.line_at(pressure_kpa).slope_n_per_mm;
   double pi = m.force_pi95_n(deflection_mm, pressure_kpa);
   s.model_sigma_n = pi / kZ95;
+  // What the line's own interval does not see: the calibration's per-pressure systematic (the
+  // lines' scatter about a smooth pressure dependence) and the extrapolation beyond the line's
+  // calibrated deflections (docs/sensing.md, "Uncertainty").
+  const double between = between_pressure_sigma_n(m, deflection_mm);
+  const double beyond = extrapolation_sigma_n(m, deflection_mm, pressure_kpa);
+  s.model_sigma_n =
+      std::sqrt(s.model_sigma_n * s.model_sigma_n + between * between + beyond * beyond);
   // The applied pressure is known to pressure_sigma: dF/dP times it, in the same sigma.
   const double lo = std::max(m.min_pressure_kpa(), pressure_kpa - 1.0);
   const double hi = std::min(m.max_pressure_kpa(), pressure_kpa + 1.0);
@@ -80,8 +88,8 @@ void check_options(const SensingOptions& o) {
       !(o.smoothing_half_width_mm > 0.0) || !std::isfinite(o.smoothing_half_width_mm) ||
       !(v.rest_mm >= 0.0) || !(v.edge_mm >= 0.0) || !(v.scale >= 0.0) ||
       !std::isfinite(v.rest_mm) || !std::isfinite(v.edge_mm) || !(v.scale < 0.5) ||
-      !(v.pressure_kpa >= 0.0) || !std::isfinite(v.pressure_kpa) || o.replicas < 0 ||
-      o.replicas > 100000) {
+      !(v.pressure_kpa >= 0.0) || !std::isfinite(v.pressure_kpa) || !(o.relaxation_share >= 0.0) ||
+      !(o.relaxation_share < 1.0) || o.replicas < 0 || o.replicas > 100000) {
     throw InvalidArgument("INVALID_OPTIONS",
                           "sensing options need a finite sigma >= 0 and a half width > 0");
   }
@@ -163,10 +171,14 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
     st.reason = why;
     return st;
   };
-  if (!s.valid) return reject(s.reason.empty() ? "INVALID_FRAME" : s.reason);
+  if (!s.valid) {
+    return reject(s.reason.empty() ? "INVALID_FRAME" : s.reason);
+  }
   double dl = kNaN, dr = kNaN;
   if (r.per_side) {
-    if (!have_sides) return reject("NO_DEFLECTION");
+    if (!have_sides) {
+      return reject("NO_DEFLECTION");
+    }
     dl = s.left_deflection_mm;
     dr = s.right_deflection_mm;
     st.deflection_mm = 0.5 * (dl + dr);
@@ -175,22 +187,30 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
         std::isfinite(s.symmetric_deflection_mm)
             ? s.symmetric_deflection_mm
             : (have_sides ? 0.5 * (s.left_deflection_mm + s.right_deflection_mm) : kNaN);
-    if (!std::isfinite(st.deflection_mm)) return reject("NO_DEFLECTION");
+    if (!std::isfinite(st.deflection_mm)) {
+      return reject("NO_DEFLECTION");
+    }
     dl = dr = st.deflection_mm;
   }
   // The method's rules: no contact at or below the gap, no model beyond 10 mm.
   const double gl = r.per_side ? r.left_gap_mm : r.gap_mm;
   const double gr = r.per_side ? r.right_gap_mm : r.gap_mm;
-  if (dl <= gl || dr <= gr) return reject("NO_CONTACT");
-  if (dl > SpaModel::kMaxDeflectionMm || dr > SpaModel::kMaxDeflectionMm)
+  if (dl <= gl || dr <= gr) {
+    return reject("NO_CONTACT");
+  }
+  if (dl > SpaModel::kMaxDeflectionMm || dr > SpaModel::kMaxDeflectionMm) {
     return reject("OUT_OF_MODEL");
+  }
   if (s.pressure_kpa < std::max(r.left.min_pressure_kpa(), r.right.min_pressure_kpa()) ||
-      s.pressure_kpa > std::min(r.left.max_pressure_kpa(), r.right.max_pressure_kpa()))
+      s.pressure_kpa > std::min(r.left.max_pressure_kpa(), r.right.max_pressure_kpa())) {
     return reject("PRESSURE_OUT_OF_MODEL");
+  }
   const SideForce fl = side_force(r.left, dl, s.pressure_kpa, sigma, r.pressure_sigma_kpa);
   const SideForce fr = side_force(r.right, dr, s.pressure_kpa, sigma, r.pressure_sigma_kpa);
   // Beyond the free deflection the model says the tip cannot push.
-  if (fl.force_n <= 0.0 || fr.force_n <= 0.0) return reject("NO_FORCE");
+  if (fl.force_n <= 0.0 || fr.force_n <= 0.0) {
+    return reject("NO_FORCE");
+  }
   st.deformation_mm = 0.5 * ((dl - gl) + (dr - gr));
   // model_z: a Monte Carlo replica's draw of the model's prediction error (shared by the sides).
   st.force_n =
@@ -211,7 +231,9 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
                                         : kNaN);
     st.left_force_n = l2;
     st.right_force_n = r2;
-    if (std::isfinite(l2) && std::isfinite(r2)) st.force_mismatch_n = std::fabs(l2 - r2);
+    if (std::isfinite(l2) && std::isfinite(r2)) {
+      st.force_mismatch_n = std::fabs(l2 - r2);
+    }
   }
   st.accepted = true;
   Node n;

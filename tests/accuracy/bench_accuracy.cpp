@@ -12,26 +12,37 @@ using namespace spg::accuracy;
 
 namespace {
 
-void row(const char* what, const Spread& s, double covered, const char* unit) {
-  std::printf("  %-12s median %8.4f  p95 %8.4f %-5s (n=%3zu)  95%% interval covers %5.1f %%\n",
-              what, s.median, s.p95, unit, s.n, 100.0 * covered);
+void row(const char* what, const Spread& s, double covered, const char* unit,
+         double mean_half_width = -1.0) {
+  std::printf("  %-12s median %8.4f  p95 %8.4f %-5s (n=%3zu)  95%% interval covers %5.1f %%", what,
+              s.median, s.p95, unit, s.n, 100.0 * covered);
+  if (mean_half_width >= 0.0) {
+    std::printf(", mean half width %.4f", mean_half_width);
+  }
+  std::printf("\n");
 }
 
 double coverage(const std::vector<double>& err, const std::vector<double>& ci) {
   std::size_t in = 0;
-  for (std::size_t i = 0; i < err.size(); ++i) in += std::fabs(err[i]) <= ci[i];
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    in += std::fabs(err[i]) <= ci[i];
+  }
   return err.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(err.size());
 }
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;
-  for (double x : v) s += x;
+  for (double x : v) {
+    s += x;
+  }
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
 double rms(const std::vector<double>& v) {
   double s = 0.0;
-  for (double x : v) s += x * x;
+  for (double x : v) {
+    s += x * x;
+  }
   return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
 }
 
@@ -45,7 +56,7 @@ int main(int argc, char** argv) {
       seeds);
   const std::vector<spg::StiffnessTemplate> templates = mock_templates();
   for (const Tube& tube : study_tubes()) {
-    std::vector<double> ef, cf, ed, cd, ek, ck, rel, edefl, egap;
+    std::vector<double> ef, cf, ed, cd, ek, ck, ekr, rel, edefl, egap;
     unsigned first = 0;
     for (unsigned s = 1; s <= seeds; ++s) {
       const SweepRun run = sense_once(tube, 1000 + s);
@@ -59,7 +70,10 @@ int main(int argc, char** argv) {
         cd.push_back(e.deformation_ci95_mm);
         ek.push_back(e.stiffness_n_per_mm - e.stiffness_true_n_per_mm);
         ck.push_back(e.stiffness_ci95);
-        if (e.force_true_n > 0.05) rel.push_back((e.force_n - e.force_true_n) / e.force_true_n);
+        ekr.push_back(e.stiffness_n_per_mm - e.stiffness_resolved_true_n_per_mm);
+        if (e.force_true_n > 0.05) {
+          rel.push_back((e.force_n - e.force_true_n) / e.force_true_n);
+        }
       }
     }
     std::printf("%s: classified as %s (templates from the mock's compression tests) in %u of %u\n",
@@ -68,10 +82,11 @@ int main(int argc, char** argv) {
         "  vision: deflection error RMS %.4f mm (mean %+.4f), gap error RMS %.4f mm (mean "
         "%+.4f)\n",
         rms(edefl), mean(edefl), rms(egap), mean(egap));
-    row("force", spread_of(ef), coverage(ef, cf), "N");
+    row("force", spread_of(ef), coverage(ef, cf), "N", mean(cf));
     row("force (rel)", spread_of(rel), 0.0, "");
-    row("deformation", spread_of(ed), coverage(ed, cd), "mm");
-    row("stiffness", spread_of(ek), coverage(ek, ck), "N/mm");
+    row("deformation", spread_of(ed), coverage(ed, cd), "mm", mean(cd));
+    row("stiffness", spread_of(ek), coverage(ek, ck), "N/mm", mean(ck));
+    row("k resolved", spread_of(ekr), coverage(ekr, ck), "N/mm", mean(ck));
     for (bool force : {true, false}) {
       std::vector<double> err;
       int converged = 0;
