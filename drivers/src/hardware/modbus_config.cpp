@@ -17,6 +17,9 @@ const std::vector<std::string> kRegulatorKeys = {
     "status_register",   "status_table",   "alarm_bits",     "min_kpa",
     "max_kpa",           "resolution_kpa"};
 const std::vector<std::string> kRigKeys = {"position_setpoint_register",
+                                           "position_setpoint_type",
+                                           "position_setpoint_scale",
+                                           "position_setpoint_offset",
                                            "position_register",
                                            "position_table",
                                            "position_type",
