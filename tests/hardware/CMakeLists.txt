@@ -29,3 +29,19 @@ target_link_libraries(spg_hardware_integration PRIVATE spg::test_support spg_cli
 add_dependencies(spg_hardware_integration spgd)
 gtest_discover_tests(spg_hardware_integration PROPERTIES LABELS integration TIMEOUT 300
   DISCOVERY_TIMEOUT 30)
+
+# FitSPAModel in rig mode: spgd with the regulator simulator and the rig simulator
+# (modbus_rig_sim.py: a linear stage and a load cell on the study's raw table), each its own
+# process.
+add_executable(spg_hardware_rig test_spgd_rig.cpp rig_cell.cpp sim_cell.cpp)
+target_compile_definitions(spg_hardware_rig PRIVATE
+  SPG_TEST_SPGD="$<TARGET_FILE:spgd>"
+  SPG_TEST_PYTHON="${Python3_EXECUTABLE}"
+  SPG_TEST_MODBUS_SIM="${CMAKE_CURRENT_SOURCE_DIR}/modbus_regulator_sim.py"
+  SPG_TEST_RIG_SIM="${CMAKE_CURRENT_SOURCE_DIR}/modbus_rig_sim.py")
+target_link_libraries(spg_hardware_rig PRIVATE spg::test_support spg_client
+  GTest::gtest GTest::gtest_main spg_warnings)
+add_dependencies(spg_hardware_rig spgd)
+gtest_discover_tests(spg_hardware_rig PROPERTIES LABELS integration TIMEOUT 120
+  DISCOVERY_TIMEOUT 30)
+
