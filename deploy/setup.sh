@@ -33,6 +33,8 @@ PACKAGES=(
   dpkg-dev
   # hardware driver: Modbus devices (libmodbus) and the regulator simulator of the tests (pymodbus)
   libmodbus-dev python3-pymodbus python3-serial-asyncio  # pymodbus 3.0 imports it even for TCP
+  # Modbus RTU tests: a pseudo-terminal pair stands for the RS-485 line
+  socat
 )
 
 if [ "$(id -u)" -eq 0 ]; then

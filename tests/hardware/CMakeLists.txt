@@ -45,3 +45,22 @@ add_dependencies(spg_hardware_rig spgd)
 gtest_discover_tests(spg_hardware_rig PROPERTIES LABELS integration TIMEOUT 120
   DISCOVERY_TIMEOUT 30)
 
+# Modbus RTU: socat's pseudo-terminal pair as the serial line, the regulator simulator served
+# over RTU by pymodbus (modbus_rtu_sim.py) on one end, the driver / spgd on the other.
+find_program(SPG_SOCAT socat)
+if(SPG_SOCAT)
+  add_executable(spg_hardware_rtu test_spgd_rtu.cpp sim_cell.cpp)
+  target_compile_definitions(spg_hardware_rtu PRIVATE
+    SPG_TEST_SPGD="$<TARGET_FILE:spgd>"
+    SPG_TEST_PYTHON="${Python3_EXECUTABLE}"
+    SPG_TEST_SOCAT="${SPG_SOCAT}"
+    SPG_TEST_MODBUS_SIM="${CMAKE_CURRENT_SOURCE_DIR}/modbus_regulator_sim.py"
+    SPG_TEST_RTU_SIM="${CMAKE_CURRENT_SOURCE_DIR}/modbus_rtu_sim.py")
+  target_link_libraries(spg_hardware_rtu PRIVATE spg::test_support spg_client spg_drivers
+    GTest::gtest GTest::gtest_main spg_warnings)
+  add_dependencies(spg_hardware_rtu spgd)
+  gtest_discover_tests(spg_hardware_rtu PROPERTIES LABELS integration TIMEOUT 120
+    DISCOVERY_TIMEOUT 30)
+else()
+  message(STATUS "socat not found: the Modbus RTU tests are not built (deploy/setup.sh installs it)")
+endif()
