@@ -3,6 +3,8 @@
 // and the refusals that change nothing.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -185,6 +187,37 @@ TEST_F(CalibrateCameraTest, ViewsWithoutTheBoardCanBeLeftOutAndAreReported) {
   EXPECT_EQ(out.views[4].reason, "BOARD_NOT_FOUND");
   EXPECT_TRUE(out.views[5].used);
   EXPECT_EQ(storage_->calibration_count(), 1u);
+}
+
+TEST_F(CalibrateCameraTest, AWrongBoardSizeIsRefusedAtTheFirstViewItRulesOutAndChangesNothing) {
+  // The rendered board has 9x6 inner corners; the request says 8x5. Each failed search costs
+  // cv::findChessboardCorners its whole threshold / dilation sweep, so the search stops at the
+  // first view that decides the refusal (the time is printed, not asserted).
+  CalibrateCameraCommand wrong = command(views());
+  wrong.board = {8, 5, 10.0};
+  auto t0 = std::chrono::steady_clock::now();
+  const std::string strict = refused(wrong);
+  const double strict_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(strict.rfind("BOARD_NOT_FOUND", 0), 0u) << strict;
+  EXPECT_NE(strict.find("8x5 board was not found in both images of view(s) 0 "), std::string::npos)
+      << strict;
+  EXPECT_NE(strict.find("search stopped at view 0 of 20"), std::string::npos) << strict;
+
+  // Leaving views without the board out: none of the first 3 views has it, it gives up there.
+  wrong.skip_views_without_board = true;
+  t0 = std::chrono::steady_clock::now();
+  const std::string lenient = refused(wrong);
+  const double lenient_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(lenient.rfind("BOARD_NOT_FOUND", 0), 0u) << lenient;
+  EXPECT_NE(lenient.find("not found in any of the first 3 of 20 views"), std::string::npos)
+      << lenient;
+  std::printf(
+      "[ figure ] wrong board size, 20 pairs of 1280x720: refused in %.2f s (strict), "
+      "%.2f s (skip_views_without_board)\n",
+      strict_s, lenient_s);
+  EXPECT_EQ(storage_->calibration_count(), 0u);
 }
 
 TEST_F(CalibrateCameraTest, CapturingFromACameraWithoutImagesIsAFailedPrecondition) {

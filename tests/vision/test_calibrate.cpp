@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <opencv2/calib3d.hpp>
 
 #include "spg/core/error.hpp"
@@ -113,4 +115,58 @@ TEST(CalibrateStereo, TooFewViewsAreRefused) {
     EXPECT_EQ(e.reason(), "TOO_FEW_VIEWS");
   }
   EXPECT_THROW(calibrate_stereo(views, BoardSpec{6, 6, 10.0}), spg::InvalidArgument);
+}
+
+TEST(CalibrateStereo, ADownscaledSearchRefinedAtFullSizeRecoversTheSamePair) {
+  const StereoCalibration truth = study_calibration_distorted();
+  const std::vector<StereoImages> views = board_views(truth);
+  BoardSearch search;
+  search.search_max_side_px = 640;  // 1280x720 views searched at 640x360
+  const CalibrationReport r = calibrate_stereo(views, kBoard, search);
+  const StereoCalibration& c = r.calibration;
+  std::printf(
+      "[figures] downscaled search: %zu of %zu used, RMS %.3f px, fx %.2f (truth %.2f), "
+      "baseline %.3f mm (truth %.3f)\n",
+      r.used_views.size(), views.size(), r.rms_px, c.K1(0, 0), truth.K1(0, 0), cv::norm(c.T),
+      cv::norm(truth.T));
+  EXPECT_EQ(r.used_views.size(), views.size());
+  EXPECT_NEAR(c.K1(0, 0), truth.K1(0, 0), 3.0);
+  EXPECT_NEAR(c.K2(1, 1), truth.K2(1, 1), 3.0);
+  EXPECT_NEAR(cv::norm(c.T), cv::norm(truth.T), 0.2);
+  EXPECT_LT(r.rms_px, 0.5);  // sub-pixel corners at full size, as without downscaling
+}
+
+TEST(CalibrateStereo, AWrongBoardSizeStopsTheSearchAtTheViewThatDecides) {
+  const StereoCalibration truth = study_calibration();
+  std::vector<StereoImages> views = board_views(truth);
+  views.resize(4);
+  const BoardSpec wrong{8, 5, 10.0};  // the rendered board has 9x6 inner corners
+  BoardSearch search;
+  search.search_max_side_px = 640;
+  search.max_missing_views = 1;
+  auto t0 = std::chrono::steady_clock::now();
+  try {
+    calibrate_stereo(views, wrong, search);
+    ADD_FAILURE() << "calibrated with the wrong board size";
+  } catch (const spg::InvalidArgument& e) {
+    EXPECT_EQ(e.reason(), "TOO_FEW_VIEWS");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("view(s) 0, 1 "), std::string::npos) << what;
+    EXPECT_NE(what.find("search stopped at view 1 of 4"), std::string::npos) << what;
+  }
+  // Two failed searches (printed, not asserted; one failed search at full size took 167 s on
+  // the loaded 2-core machine, docs/hardware-camera.md).
+  std::printf("[figures] two failed 8x5 searches in 1280x720 views at 640 px: %.2f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  search.max_missing_views = -1;
+  search.give_up_after_missing_first = 1;
+  try {
+    calibrate_stereo(views, wrong, search);
+    ADD_FAILURE() << "calibrated with the wrong board size";
+  } catch (const spg::InvalidArgument& e) {
+    EXPECT_EQ(e.reason(), "BOARD_NOT_FOUND");
+    EXPECT_NE(std::string(e.what()).find("not found in any of the first 1 of 4 views"),
+              std::string::npos)
+        << e.what();
+  }
 }

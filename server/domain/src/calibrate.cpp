@@ -13,6 +13,12 @@ namespace {
 
 constexpr std::uint32_t kMaxViews = 200;
 constexpr std::uint32_t kMaxIntervalMs = 60000;
+/// The chessboard is searched in views downscaled to this longer side (1280x720 -> 640x360; the
+/// corners are refined at full size): a failed search, e.g. a wrong board size, is then about 4x
+/// shorter (docs/hardware-camera.md).
+constexpr int kBoardSearchMaxSidePx = 640;
+/// No board in any of the first views: a wrong board size (or no board); stop there.
+constexpr int kBoardSearchGiveUpAfter = 3;
 
 /// A refusal: INVALID_ARGUMENT naming the field for image files (the caller's data),
 /// FAILED_PRECONDITION for captured views (the scene in front of the camera).
@@ -186,14 +192,23 @@ CalibrateCameraOutcome Controller::calibrate_camera(const CalibrateCameraCommand
                  ", the camera's are " + std::to_string(camera->image_width) + "x" +
                  std::to_string(camera->image_height));
 
+    // Strict (image files without skip_views_without_board): the first view without the board
+    // is the refusal; otherwise once fewer than min_views can still have it, or when none of the
+    // first views has it. The search stops there instead of looking through the remaining views.
+    const bool strict = !captured && !command.skip_views_without_board;
+    vision::BoardSearch search;
+    search.search_max_side_px = kBoardSearchMaxSidePx;
+    search.give_up_after_missing_first = kBoardSearchGiveUpAfter;
+    search.max_missing_views =
+        strict ? 0 : static_cast<int>(views.size()) - static_cast<int>(command.min_views);
     vision::CalibrationReport rep;
     try {
-      rep = vision::calibrate_stereo(views, board);
-    } catch (const InvalidArgument& e) {  // the board found in fewer than 3 views
-      const bool strict = !captured && !command.skip_views_without_board;
+      rep = vision::calibrate_stereo(views, board, search);
+    } catch (const InvalidArgument& e) {  // the search stopped, or the board in fewer than 3
       refuse(captured, strict ? "BOARD_NOT_FOUND" : e.reason(),
              std::string(e.what()) + " (board " + std::to_string(board.inner_cols) + "x" +
-                 std::to_string(board.inner_rows) + " inner corners)");
+                 std::to_string(board.inner_rows) + " inner corners)" +
+                 (strict ? "; set skip_views_without_board to leave such views out" : ""));
     }
     if (!rep.rejected_views.empty() && !captured && !command.skip_views_without_board)
       refuse(captured, "BOARD_NOT_FOUND",

@@ -44,10 +44,28 @@ struct CalibrationReport {
   double flag_rms_px = 0.0;
 };
 
+/// Bounds of the chessboard search. cv::findChessboardCorners gives up on an image only after it
+/// tried every threshold and dilation, which takes seconds on a 1280x720 view when the board size
+/// is wrong (the image holds a chessboard, so CALIB_CB_FAST_CHECK passes it on).
+struct BoardSearch {
+  /// Stop at the view that makes more than this many views without the board (-1: search every
+  /// view): a caller that refuses beyond that number learns it after one failed search, not after
+  /// all of them. Throws InvalidArgument TOO_FEW_VIEWS naming the views.
+  int max_missing_views = -1;
+  /// Give up when the board is in none of the first this many views (0: never): a wrong board
+  /// size, or no board at all. Throws InvalidArgument BOARD_NOT_FOUND.
+  int give_up_after_missing_first = 0;
+  /// The corners are searched in a copy downscaled so that its longer side is at most this many
+  /// pixels (0: at full size), then refined to sub-pixel at full size.
+  int search_max_side_px = 0;
+};
+
 /// Detect the chessboard in every pair (sub-pixel corners), run cv::stereoCalibrate (intrinsics,
 /// 5 distortion coefficients, R, T in mm). Views whose RMS exceeds max(1.0 px, 3 x median) are
 /// flagged. Throws InvalidArgument (BOARD_INVALID / TOO_FEW_VIEWS) when fewer than 3 pairs are
-/// usable.
-CalibrationReport calibrate_stereo(const std::vector<StereoImages>& views, const BoardSpec& board);
+/// usable or past search.max_missing_views, BOARD_NOT_FOUND past
+/// search.give_up_after_missing_first.
+CalibrationReport calibrate_stereo(const std::vector<StereoImages>& views, const BoardSpec& board,
+                                   const BoardSearch& search = {});
 
 }  // namespace spg::vision
