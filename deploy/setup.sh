@@ -24,7 +24,7 @@ PACKAGES=(
   libssl-dev openssl
   # tests and benchmarks; clang 14 with its sanitizer and libFuzzer runtimes (tests/fuzz)
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
-  # lint: the formatting check of the suite (tests/lint), clang-tidy for tests/lint/clang_tidy.sh
+  # lint: the formatting and clang-tidy checks of the suite (tests/lint)
   clang-format-14 clang-tidy-14
   # Python client package (built with setuptools, installed with pip in a test, no index),
   # the example, and plotting
