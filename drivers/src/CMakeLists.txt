@@ -9,7 +9,7 @@ add_library(spg_drivers STATIC
   hardware/modbus_link.cpp hardware/modbus_values.cpp hardware/modbus_config.cpp
   hardware/modbus_regulator.cpp hardware/modbus_rig.cpp hardware/hardware_driver.cpp
   hardware/hardware_factory.cpp hardware/camera_factory.cpp
-  camera/camera_config.cpp camera/video_camera.cpp)
+  camera/camera_config.cpp camera/video_camera.cpp camera/capture_source.cpp)
 add_library(spg::drivers ALIAS spg_drivers)
 target_include_directories(spg_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

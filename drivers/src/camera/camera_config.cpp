@@ -7,8 +7,20 @@
 namespace spg::drivers {
 
 std::vector<std::string> CameraConfig::keys() {
-  return {"device", "device2",  "layout", "backend",          "width",       "height",    "fps",
-          "fourcc", "exposure", "gain",   "frame_timeout_ms", "calibration", "swap_views"};
+  return {"device",
+          "device2",
+          "layout",
+          "backend",
+          "width",
+          "height",
+          "fps",
+          "fourcc",
+          "exposure",
+          "gain",
+          "frame_timeout_ms",
+          "open_timeout_ms",
+          "calibration",
+          "swap_views"};
 }
 
 namespace {
@@ -52,6 +64,7 @@ CameraConfig CameraConfig::from_params(const DriverParams& params, const std::st
   if (own.has(key("exposure"))) c.exposure = own.get_double(key("exposure"), 0.0);
   if (own.has(key("gain"))) c.gain = own.get_double(key("gain"), 0.0);
   c.frame_timeout_ms = own.get_double(key("frame_timeout_ms"), c.frame_timeout_ms, 1.0, 600000.0);
+  c.open_timeout_ms = own.get_double(key("open_timeout_ms"), c.open_timeout_ms, 1.0, 600000.0);
   c.calibration_file = own.get_string(key("calibration"), "");
   c.swap_views = own.get_bool(key("swap_views"), false);
   if (c.swap_views && c.layout != CameraLayout::kSideBySide)

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/videoio.hpp>
+#include <utility>
 
 #include "../file_util.hpp"
+#include "camera/capture_source.hpp"
 #include "spg/core/error.hpp"
 #include "spg/drivers/camera.hpp"
 #include "spg/vision/calibration.hpp"
@@ -23,7 +25,12 @@ bool all_digits(const std::string& s) {
 
 bool is_device(const std::string& name) { return all_digits(name) || name.rfind("/dev/", 0) == 0; }
 
-bool is_pattern(const std::string& name) { return name.find('%') != std::string::npos; }
+/// A network stream: "http://...", "rtsp://..." (read by FFmpeg like an IP camera).
+bool is_network(const std::string& name) { return name.find("://") != std::string::npos; }
+
+bool is_pattern(const std::string& name) {
+  return !is_network(name) && name.find('%') != std::string::npos;
+}
 
 int api_of(const std::string& backend, const std::string& name) {
   if (backend == "v4l2") return cv::CAP_V4L2;
@@ -32,6 +39,7 @@ int api_of(const std::string& backend, const std::string& name) {
   if (backend == "images") return cv::CAP_IMAGES;
   if (backend == "mjpeg") return cv::CAP_OPENCV_MJPEG;
   if (is_device(name)) return cv::CAP_V4L2;
+  if (is_network(name)) return cv::CAP_FFMPEG;
   return is_pattern(name) ? cv::CAP_IMAGES : cv::CAP_ANY;
 }
 
@@ -74,10 +82,8 @@ vision::StereoCalibration load_calibration(const CameraConfig& c) {
 
 }  // namespace
 
-struct VideoCameraDevice::Source {
-  std::string name;
-  bool device = false;
-  cv::VideoCapture cap;
+struct VideoCameraDevice::Source : camera_detail::CaptureSource {
+  using CaptureSource::CaptureSource;
 };
 
 VideoCameraDevice::VideoCameraDevice(CameraConfig config, std::function<std::int64_t()> clock)
@@ -96,45 +102,58 @@ void VideoCameraDevice::close() {
 }
 
 Status VideoCameraDevice::open_source(Source& s, const std::string& name) {
-  s.name = name;
-  s.device = is_device(name);
   const int api = api_of(config_.backend, name);
   const auto failed = [&](const std::string& why) {
     return Status::failure("CAMERA_OPEN_FAILED", "camera source '" + name + "': " + why);
   };
   std::error_code ec;
-  if (!all_digits(name) && !is_pattern(name) && !std::filesystem::exists(name, ec))
-    return failed(s.device ? "no such device (v4l2-ctl --list-devices lists the cameras)"
-                           : "no such file");
+  if (!all_digits(name) && !is_pattern(name) && !is_network(name) &&
+      !std::filesystem::exists(name, ec))
+    return failed(s.device() ? "no such device (v4l2-ctl --list-devices lists the cameras)"
+                             : "no such file");
+  cv::VideoCapture& cap = s.cap();
   bool opened = false;
   try {
-    opened = all_digits(name) ? s.cap.open(std::stoi(name), api) : s.cap.open(name, api);
+    if (all_digits(name)) {
+      opened = cap.open(std::stoi(name), api);
+    } else if (s.network() && (api == cv::CAP_FFMPEG || api == cv::CAP_ANY)) {
+      // FFmpeg gives up on a stream that does not answer within these (else 30 s each).
+      opened =
+          cap.open(name, api,
+                   {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(config_.open_timeout_ms),
+                    cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(config_.frame_timeout_ms)});
+    } else {
+      opened = cap.open(name, api);
+    }
   } catch (const cv::Exception& e) {
     return failed(std::string("OpenCV: ") + e.what());
   }
-  if (!opened || !s.cap.isOpened()) return failed("cannot be opened (no backend reads it)");
-  if (s.device) {
+  if (!opened || !cap.isOpened())
+    return failed(s.network() ? "cannot be opened (no answer, not a video stream, or no backend "
+                                "reads it)"
+                              : "cannot be opened (no backend reads it)");
+  if (s.device()) {
     const std::string& f = config_.fourcc;
-    s.cap.set(cv::CAP_PROP_FOURCC, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]));
-    s.cap.set(cv::CAP_PROP_FRAME_WIDTH, config_.width);
-    s.cap.set(cv::CAP_PROP_FRAME_HEIGHT, config_.height);
-    if (!s.cap.set(cv::CAP_PROP_FPS, config_.fps)) notes_.push_back(name + ": fps refused");
-    s.cap.set(cv::CAP_PROP_BUFFERSIZE, 1);  // the newest frame, at most one old
+    cap.set(cv::CAP_PROP_FOURCC, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]));
+    cap.set(cv::CAP_PROP_FRAME_WIDTH, config_.width);
+    cap.set(cv::CAP_PROP_FRAME_HEIGHT, config_.height);
+    if (!cap.set(cv::CAP_PROP_FPS, config_.fps)) notes_.push_back(name + ": fps refused");
+    cap.set(cv::CAP_PROP_BUFFERSIZE, 1);  // the newest frame, at most one old
     if (config_.exposure) {
-      s.cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);  // V4L2: manual
-      if (!s.cap.set(cv::CAP_PROP_EXPOSURE, *config_.exposure))
+      cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);  // V4L2: manual
+      if (!cap.set(cv::CAP_PROP_EXPOSURE, *config_.exposure))
         notes_.push_back(name + ": exposure refused");
     }
-    if (config_.gain && !s.cap.set(cv::CAP_PROP_GAIN, *config_.gain))
+    if (config_.gain && !cap.set(cv::CAP_PROP_GAIN, *config_.gain))
       notes_.push_back(name + ": gain refused");
-    const std::string got = fourcc_text(s.cap.get(cv::CAP_PROP_FOURCC));
+    const std::string got = fourcc_text(cap.get(cv::CAP_PROP_FOURCC));
     if (got != f) notes_.push_back(name + ": pixel format " + got + ", not " + f);
-    const double fps = s.cap.get(cv::CAP_PROP_FPS);
+    const double fps = cap.get(cv::CAP_PROP_FPS);
     if (fps > 0 && std::abs(fps - config_.fps) > 0.5)
       notes_.push_back(name + ": " + format_double(fps, 4) + " fps");
   }
-  const int w = static_cast<int>(s.cap.get(cv::CAP_PROP_FRAME_WIDTH));
-  const int h = static_cast<int>(s.cap.get(cv::CAP_PROP_FRAME_HEIGHT));
+  const int w = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH));
+  const int h = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
   if (w > 0 && h > 0 && (w != config_.width || h != config_.height))
     return failed("gives " + std::to_string(w) + "x" + std::to_string(h) + " frames, configured " +
                   std::to_string(config_.width) + "x" + std::to_string(config_.height) +
@@ -146,15 +165,21 @@ Status VideoCameraDevice::open() {
   close();
   notes_.clear();
   frames_ = 0;
-  auto first = std::make_unique<Source>();
+  const auto make = [](const std::string& name) {
+    return std::make_unique<Source>(name, is_device(name), is_network(name));
+  };
+  auto first = make(config_.device);
   if (Status s = open_source(*first, config_.device); !s.ok) return s;
   std::unique_ptr<Source> second;
   if (config_.layout == CameraLayout::kTwoDevices) {
-    second = std::make_unique<Source>();
+    second = make(config_.device2);
     if (Status s = open_source(*second, config_.device2); !s.ok) return s;
   }
   first_ = std::move(first);
   second_ = std::move(second);
+  for (Source* src : {first_.get(), second_.get()}) {
+    if (src) src->start(clock_);  // live sources only
+  }
   return Status::success();
 }
 
@@ -177,26 +202,67 @@ std::string read_failure(cv::VideoCapture& cap, const std::string& name, bool de
 
 }  // namespace
 
+std::string VideoCameraDevice::read_live(std::int64_t t0, cv::Mat& a, cv::Mat& b,
+                                         std::int64_t& t1) {
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::microseconds(static_cast<std::int64_t>(config_.frame_timeout_ms * 1000.0));
+  t1 = 0;
+  for (auto [src, out] : {std::pair{first_.get(), &a}, std::pair{second_.get(), &b}}) {
+    if (!src) {
+      continue;
+    }
+    std::int64_t stamp = 0;
+    if (src->live()) {
+      const camera_detail::CaptureSource::Fresh fresh = src->wait_fresh(t0, deadline);
+      if (!fresh.ok) {
+        return fresh.error.empty() ? "no frame from '" + src->name() + "' within " +
+                                         format_double(config_.frame_timeout_ms) + " ms"
+                                   : fresh.error;
+      }
+      if (!src->retrieve_newest(*out, deadline, stamp)) {
+        return "no decodable frame from '" + src->name() + "' within " +
+               format_double(config_.frame_timeout_ms) + " ms";
+      }
+    } else {
+      if (!src->cap().grab() || !src->cap().retrieve(*out) || out->empty()) {
+        return read_failure(src->cap(), src->name(), src->device(), frames_);
+      }
+      stamp = clock_();
+    }
+    t1 = std::max(t1, stamp);
+  }
+  return "";
+}
+
 Result<Frame> VideoCameraDevice::grab() {
   if (!is_open())
     return Result<Frame>::failure(
         Status::failure("CAMERA_LOST", "the camera is not open (" + config_.device + ")"));
   const std::int64_t t0 = clock_();
-  const bool got1 = first_->cap.grab();
-  const bool got2 = !second_ || second_->cap.grab();
   cv::Mat a, b;
-  const bool ok1 = got1 && first_->cap.retrieve(a) && !a.empty();
-  const bool ok2 = !second_ || (got2 && second_->cap.retrieve(b) && !b.empty());
-  if (!ok1 || !ok2) {
-    Source& s = !ok1 ? *first_ : *second_;
-    return Result<Frame>::failure(lost(read_failure(s.cap, s.name, s.device, frames_)));
+  std::int64_t t1 = 0;
+  if (first_->live() || (second_ && second_->live())) {
+    if (std::string why = read_live(t0, a, b, t1); !why.empty()) {
+      return Result<Frame>::failure(lost(why));
+    }
+  } else {
+    cv::VideoCapture& c1 = first_->cap();
+    const bool got1 = c1.grab();
+    const bool got2 = !second_ || second_->cap().grab();
+    const bool ok1 = got1 && c1.retrieve(a) && !a.empty();
+    const bool ok2 = !second_ || (got2 && second_->cap().retrieve(b) && !b.empty());
+    if (!ok1 || !ok2) {
+      Source& s = !ok1 ? *first_ : *second_;
+      return Result<Frame>::failure(lost(read_failure(s.cap(), s.name(), s.device(), frames_)));
+    }
+    t1 = clock_();
+    const double took_ms = static_cast<double>(t1 - t0) / 1e6;
+    if (took_ms > config_.frame_timeout_ms)
+      return Result<Frame>::failure(lost("no frame from '" + config_.device + "' within " +
+                                         format_double(config_.frame_timeout_ms) + " ms (took " +
+                                         format_double(took_ms, 5) + " ms)"));
   }
-  const std::int64_t t1 = clock_();
-  const double took_ms = static_cast<double>(t1 - t0) / 1e6;
-  if (took_ms > config_.frame_timeout_ms)
-    return Result<Frame>::failure(lost("no frame from '" + config_.device + "' within " +
-                                       format_double(config_.frame_timeout_ms) + " ms (took " +
-                                       format_double(took_ms, 5) + " ms)"));
   for (const cv::Mat* m : {&a, &b}) {
     if (m->empty()) continue;
     if (m->cols != config_.width || m->rows != config_.height || m->depth() != CV_8U)
@@ -225,7 +291,10 @@ Result<Frame> VideoCameraDevice::grab() {
 
 std::string VideoCameraDevice::describe() const {
   const std::string& d = config_.device;
-  std::string s = is_device(d) ? "uvc " : is_pattern(d) ? "images " : "video ";
+  std::string s = is_device(d)    ? "uvc "
+                  : is_network(d) ? "network "
+                  : is_pattern(d) ? "images "
+                                  : "video ";
   s += d;
   if (config_.layout == CameraLayout::kTwoDevices) s += " + " + config_.device2;
   s += " " + std::to_string(config_.width) + "x" + std::to_string(config_.height);
