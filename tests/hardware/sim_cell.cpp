@@ -91,7 +91,10 @@ double field(const std::string& json, const std::string& key) {
 }  // namespace
 
 SimState SimCell::sim_state() const {
-  const std::string j = read_file_if_present(dir_.path() / "state.json");
+  return parse_sim_state(read_file_if_present(dir_.path() / "state.json"));
+}
+
+SimState parse_sim_state(const std::string& j) {
   SimState s;
   if (j.empty()) return s;
   s.setpoint_kpa = field(j, "setpoint_kpa");

@@ -24,6 +24,10 @@ struct SimState {
   int delay_ms = 0;
 };
 
+/// The simulator's state file's text as a SimState (fields absent: their defaults, -1 for the
+/// numbers).
+SimState parse_sim_state(const std::string& json);
+
 class SimCell {
  public:
   /// Starts the simulator (`sim_args` appended, e.g. "--tau 1") and spgd on it.
