@@ -94,7 +94,8 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
   for (double p : {0.0, 50.0, 100.0}) again.add_pressures_kpa(p);
   again.set_hold_between_steps(true);
   const auto profile = c.sense(again).profile();
-  EXPECT_EQ(profile.steps_size(), 2) << profile.DebugString();
+  ASSERT_EQ(profile.steps_size(), 3) << profile.DebugString();  // 0, 50, 100 kPa
+  EXPECT_TRUE(profile.steps(2).accepted()) << profile.DebugString();
   EXPECT_EQ(c.get_state().state().kind(), v1::GRIPPER_STATE_KIND_IDLE);
 
   sub.stop();
