@@ -18,7 +18,9 @@ void write_atomically(const fs::path& path, const std::string& text) {
 
 std::string replace_once(std::string text, const std::string& what, const std::string& with) {
   const auto at = text.find(what);
-  if (at == std::string::npos) throw std::logic_error("no '" + what + "' in the configuration");
+  if (at == std::string::npos) {
+    throw std::logic_error("no '" + what + "' in the configuration");
+  }
   return text.replace(at, what.size(), with);
 }
 
@@ -36,28 +38,38 @@ CameraCell::CameraCell(const std::string& name, CameraCellOptions options)
   argv.insert(argv.end(), options_.sim_args.begin(), options_.sim_args.end());
   sim_ = std::make_unique<Process>(argv, SpawnOptions{d / "sim.log", {}, {}});
   const std::string sim_addr = wait_for_address(d / "sim.address", *sim_, std::chrono::seconds(60));
-  if (sim_addr.empty())
+  if (sim_addr.empty()) {
     throw std::runtime_error("simulator did not listen:\n" + read_file_if_present(d / "sim.log"));
+  }
   start_peer();
   write_file(d / "spgd.yaml", spgd_config(std::stoi(sim_addr.substr(sim_addr.rfind(':') + 1))));
   std::vector<std::string> env;
-  if (!options_.dds_config.empty())
+  if (!options_.dds_config.empty()) {
     env.push_back("CYCLONEDDS_URI=file://" + options_.dds_config.string());
+  }
   spgd_ = std::make_unique<Process>(
       std::vector<std::string>{SPG_TEST_SPGD, "--config", (d / "spgd.yaml").string(),
                                "--address-file", (d / "spgd.address").string()},
       SpawnOptions{d / "spgd.log", {}, env});
   const std::string addr = wait_for_address(d / "spgd.address", *spgd_, std::chrono::seconds(60));
-  if (addr.empty()) throw std::runtime_error("spgd did not serve:\n" + spgd_log());
+  if (addr.empty()) {
+    throw std::runtime_error("spgd did not serve:\n" + spgd_log());
+  }
   client_ = std::make_unique<client::Client>(
       client::ClientOptions{addr, std::chrono::milliseconds(60000)});
 }
 
 CameraCell::~CameraCell() {
   client_.reset();
-  if (spgd_) spgd_->stop();
-  if (peer_) peer_->stop();
-  if (sim_) sim_->stop();
+  if (spgd_) {
+    spgd_->stop();
+  }
+  if (peer_) {
+    peer_->stop();
+  }
+  if (sim_) {
+    sim_->stop();
+  }
 }
 
 std::string CameraCell::spgd_config(int sim_port) const {
@@ -81,7 +93,9 @@ std::string CameraCell::spgd_config(int sim_port) const {
 
 void CameraCell::start_peer() {
   const fs::path d = dir_.path();
-  if (peer_ && peer_->running()) return;
+  if (peer_ && peer_->running()) {
+    return;
+  }
   fs::remove(d / "peer.address");
   std::vector<std::string> argv{SPG_TEST_CAMERA_PEER,
                                 "--state",
@@ -99,12 +113,16 @@ void CameraCell::start_peer() {
   argv.insert(argv.end(), options_.peer_args.begin(), options_.peer_args.end());
   peer_ = std::make_unique<Process>(argv, SpawnOptions{d / "peer.log", {}, {}});
   const std::string a = wait_for_address(d / "peer.address", *peer_, std::chrono::seconds(60));
-  if (a.empty()) throw std::runtime_error("camera peer did not serve:\n" + peer_log());
+  if (a.empty()) {
+    throw std::runtime_error("camera peer did not serve:\n" + peer_log());
+  }
   peer_port_ = std::stoi(a.substr(a.rfind(':') + 1));
 }
 
 void CameraCell::stop_peer() {
-  if (peer_) peer_->stop();
+  if (peer_) {
+    peer_->stop();
+  }
 }
 
 SimState CameraCell::sim_state() const {
@@ -124,12 +142,18 @@ std::vector<PeerTruth> CameraCell::truth() const {
   std::istringstream in(read_file_if_present(dir_.path() / "truth.csv"));
   std::string line;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] < '0' || line[0] > '9') continue;  // header, a torn last line
+    if (line.empty() || line[0] < '0' || line[0] > '9') {
+      continue;  // header, a torn last line
+    }
     std::vector<double> v;
     std::istringstream cells(line);
     std::string cell;
-    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
-    if (v.size() != 12) continue;
+    while (std::getline(cells, cell, ',')) {
+      v.push_back(std::stod(cell));
+    }
+    if (v.size() != 12) {
+      continue;
+    }
     PeerTruth t;
     t.seq = static_cast<long>(v[0]);
     t.render_ns = static_cast<std::int64_t>(v[1]);
@@ -151,8 +175,9 @@ std::string CameraCell::peer_log() const { return read_file_if_present(dir_.path
 
 Process CameraCell::spawn(const std::vector<std::string>& argv, const std::string& name) const {
   std::vector<std::string> env;
-  if (!options_.dds_config.empty())
+  if (!options_.dds_config.empty()) {
     env.push_back("CYCLONEDDS_URI=file://" + options_.dds_config.string());
+  }
   return Process(argv,
                  SpawnOptions{dir_.path() / (name + ".out"), dir_.path() / (name + ".err"), env});
 }

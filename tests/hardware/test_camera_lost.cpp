@@ -42,7 +42,9 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
 
   // The sweep runs in a thread; the peer is stopped once its third step is settling.
   v1::SenseStiffnessRequest sweep;
-  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) sweep.add_pressures_kpa(p);
+  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) {
+    sweep.add_pressures_kpa(p);
+  }
   sweep.set_hold_between_steps(true);
   std::atomic<bool> third{false}, done{false};
   std::string reason;
@@ -50,7 +52,9 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
   std::thread sense([&] {
     try {
       c.sense(sweep, [&](const v1::OperationProgress& p) {
-        if (p.step() >= 3 && p.phase() == "settle") third = true;
+        if (p.step() >= 3 && p.phase() == "settle") {
+          third = true;
+        }
       });
     } catch (const RpcError& e) {
       reason = e.reason();
@@ -91,7 +95,9 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
       << c.get_state().state().DebugString() << cell.spgd_log();
   EXPECT_NE(cell.spgd_log().find("driver recovered after"), std::string::npos);
   v1::SenseStiffnessRequest again;
-  for (double p : {0.0, 50.0, 100.0}) again.add_pressures_kpa(p);
+  for (double p : {0.0, 50.0, 100.0}) {
+    again.add_pressures_kpa(p);
+  }
   again.set_hold_between_steps(true);
   const auto profile = c.sense(again).profile();
   ASSERT_EQ(profile.steps_size(), 3) << profile.DebugString();  // 0, 50, 100 kPa
@@ -101,11 +107,15 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
   sub.stop();
   std::string failed;
   for (const auto& l : ddstest::lines_of(cell.path("sub.out"), "event")) {
-    if (ddstest::json_str(l, "kind") == "EVENT_FAILED") failed = l;
+    if (ddstest::json_str(l, "kind") == "EVENT_FAILED") {
+      failed = l;
+    }
   }
   EXPECT_NE(failed.find("CAMERA_LOST"), std::string::npos) << "the FAILED event: " << failed;
   EXPECT_EQ(ddstest::json_str(failed, "operation_kind"), "SenseStiffness") << failed;
-  if (HasFailure()) cell.keep();
+  if (HasFailure()) {
+    cell.keep();
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -29,7 +30,9 @@ std::vector<unsigned char> numbered_frame(int k) {
   return jpeg;
 }
 
-int number_of(const cv::Mat& view) { return static_cast<int>(cv::mean(view)[0] / 4.0 + 0.5); }
+int number_of(const cv::Mat& view) {
+  return static_cast<int>(std::lround(cv::mean(view)[0] / 4.0));
+}
 
 /// Publishes numbered frames every 20 ms from its own thread (frames 1, 2, ...; 63 at most, so
 /// that the grey level does not wrap).

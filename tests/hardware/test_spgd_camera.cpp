@@ -27,7 +27,9 @@ std::int64_t steady_ns() {
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
+  if (v.empty()) {
+    return std::nan("");
+  }
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
@@ -42,7 +44,9 @@ struct StepTruth {
 StepTruth truth_at(const std::vector<PeerTruth>& rows, double p, double tol) {
   std::vector<double> f, d, k;
   for (const auto& r : rows) {
-    if (std::abs(r.pressure_kpa - p) > tol || !r.touching) continue;
+    if (std::abs(r.pressure_kpa - p) > tol || !r.touching) {
+      continue;
+    }
     f.push_back(r.mean_force());
     d.push_back(r.mean_deformation());
     k.push_back(r.mean_stiffness());
@@ -77,7 +81,9 @@ v1::FitSPAModelRequest study_table() {
 
 v1::SenseStiffnessRequest sweep_request() {
   v1::SenseStiffnessRequest r;
-  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) r.add_pressures_kpa(p);
+  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) {
+    r.add_pressures_kpa(p);
+  }
   r.set_hold_between_steps(true);  // step up directly: 5 settlings instead of 10
   r.set_name("camera peer");
   return r;
@@ -105,7 +111,9 @@ TEST(SpgdCamera, SensesAndGraspsTheTubeThePeerSimulates) {
   ASSERT_FALSE(rows.empty()) << cell.peer_log();
   std::vector<double> ef, ed, ek;
   for (const auto& s : profile.steps()) {
-    if (!s.accepted()) continue;
+    if (!s.accepted()) {
+      continue;
+    }
     const StepTruth t = truth_at(rows, s.pressure_kpa(), 0.5);
     ASSERT_GT(t.frames, 0) << "no touching frame at " << s.pressure_kpa() << " kPa";
     ef.push_back(std::abs(s.force_n() - t.force_n));
@@ -129,7 +137,9 @@ TEST(SpgdCamera, SensesAndGraspsTheTubeThePeerSimulates) {
   // A force the tube reaches in the sensed range: halfway between the lowest and highest accepted.
   double lo = 1e9, hi = -1e9;
   for (const auto& s : profile.steps()) {
-    if (s.accepted()) lo = std::min(lo, s.force_n()), hi = std::max(hi, s.force_n());
+    if (s.accepted()) {
+      lo = std::min(lo, s.force_n()), hi = std::max(hi, s.force_n());
+    }
   }
   const double target = (lo + hi) / 2.0;
 
@@ -164,7 +174,9 @@ TEST(SpgdCamera, SensesAndGraspsTheTubeThePeerSimulates) {
   const auto rel = c.release();
   EXPECT_NEAR(rel.pressure_kpa(), 0.0, 1.0);
   EXPECT_TRUE(eventually([&] { return cell.sim_state().vent; }, 5s));
-  if (HasFailure()) cell.keep();
+  if (HasFailure()) {
+    cell.keep();
+  }
 }
 
 }  // namespace

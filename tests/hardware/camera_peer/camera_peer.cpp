@@ -95,7 +95,11 @@ Options parse(int argc, char** argv) {
         usage("unknown option " + a);
       }
     } catch (const std::exception&) {
-      usage("bad value '" + v + "' for " + a);
+      std::string why = "bad value '";
+      why += v;
+      why += "' for ";
+      why += a;
+      usage(why);
     }
   }
   if (o.state.empty() || o.address_file.empty()) {
@@ -136,7 +140,7 @@ double json_number(const std::string& json, const std::string& key) {
 bool json_true(const std::string& json, const std::string& key) {
   const auto at = json.find("\"" + key + "\":");
   return at != std::string::npos &&
-         json.find("true", at) == json.find_first_not_of(" ", at + key.size() + 3);
+         json.find("true", at) == json.find_first_not_of(' ', at + key.size() + 3);
 }
 
 std::int64_t steady_ns() {

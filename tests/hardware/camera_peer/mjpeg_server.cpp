@@ -27,11 +27,19 @@ bool send_all(int fd, const void* data, std::size_t size, const std::atomic<bool
   while (size > 0 && !stopping.load()) {
     pollfd w{fd, POLLOUT, 0};
     const int r = ::poll(&w, 1, 100);
-    if (r < 0 && errno != EINTR) return false;
-    if (r <= 0) continue;
+    if (r < 0 && errno != EINTR) {
+      return false;
+    }
+    if (r <= 0) {
+      continue;
+    }
     const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
-    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-    if (n <= 0) return false;
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) {
+      continue;
+    }
+    if (n <= 0) {
+      return false;
+    }
     p += n;
     size -= static_cast<std::size_t>(n);
   }
@@ -45,10 +53,16 @@ bool read_request(int fd, const std::atomic<bool>& stopping) {
   while (req.find("\r\n\r\n") == std::string::npos && req.size() < 16384 && !stopping.load()) {
     pollfd r{fd, POLLIN, 0};
     const int k = ::poll(&r, 1, 100);
-    if (k < 0 && errno != EINTR) return false;
-    if (k <= 0) continue;
+    if (k < 0 && errno != EINTR) {
+      return false;
+    }
+    if (k <= 0) {
+      continue;
+    }
     const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-    if (n <= 0) return false;
+    if (n <= 0) {
+      return false;
+    }
     req.append(buf, static_cast<std::size_t>(n));
   }
   return req.find("\r\n\r\n") != std::string::npos;
@@ -64,7 +78,9 @@ struct MjpegServer::Client {
 
 MjpegServer::MjpegServer(int port) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0) throw sys_error("socket");
+  if (listen_fd_ < 0) {
+    throw sys_error("socket");
+  }
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   sockaddr_in a{};
@@ -86,16 +102,22 @@ MjpegServer::MjpegServer(int port) {
 MjpegServer::~MjpegServer() { stop(); }
 
 void MjpegServer::stop() {
-  if (stopping_.exchange(true)) return;
+  if (stopping_.exchange(true)) {
+    return;
+  }
   cv_.notify_all();
-  if (acceptor_.joinable()) acceptor_.join();
+  if (acceptor_.joinable()) {
+    acceptor_.join();
+  }
   std::vector<std::unique_ptr<Client>> clients;
   {
     std::lock_guard<std::mutex> lock(m_);
     clients.swap(clients_);
   }
   for (auto& c : clients) {
-    if (c->thread.joinable()) c->thread.join();
+    if (c->thread.joinable()) {
+      c->thread.join();
+    }
     ::close(c->fd);
   }
   ::close(listen_fd_);
@@ -118,9 +140,13 @@ void MjpegServer::set_paused(bool paused) {
 void MjpegServer::accept_loop() {
   while (!stopping_.load()) {
     pollfd p{listen_fd_, POLLIN, 0};
-    if (::poll(&p, 1, 100) <= 0) continue;
+    if (::poll(&p, 1, 100) <= 0) {
+      continue;
+    }
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (fd < 0) continue;
+    if (fd < 0) {
+      continue;
+    }
     // A small send buffer: frames wait in the server (and are replaced by newer ones), not in
     // the kernel.
     const int sndbuf = 64 * 1024;
@@ -149,12 +175,16 @@ void MjpegServer::accept_loop() {
 }
 
 void MjpegServer::serve(Client& c) {
-  if (!read_request(c.fd, stopping_)) return;
+  if (!read_request(c.fd, stopping_)) {
+    return;
+  }
   const std::string head = std::string("HTTP/1.0 200 OK\r\nServer: spg-camera-peer\r\n") +
                            "Cache-Control: no-cache\r\nConnection: close\r\n" +
                            "Content-Type: multipart/x-mixed-replace;boundary=" + kBoundary +
                            "\r\n\r\n";
-  if (!send_all(c.fd, head.data(), head.size(), stopping_)) return;
+  if (!send_all(c.fd, head.data(), head.size(), stopping_)) {
+    return;
+  }
   std::uint64_t last = 0;
   for (;;) {
     std::shared_ptr<const std::vector<unsigned char>> frame;
@@ -163,8 +193,12 @@ void MjpegServer::serve(Client& c) {
       const bool fresh = cv_.wait_for(lock, std::chrono::milliseconds(100), [&] {
         return stopping_.load() || (!paused_.load() && frame_ && seq_ != last);
       });
-      if (stopping_.load()) return;
-      if (!fresh) continue;
+      if (stopping_.load()) {
+        return;
+      }
+      if (!fresh) {
+        continue;
+      }
       frame = frame_;
       last = seq_;
     }
