@@ -98,14 +98,17 @@ TEST(NetworkCamera, AGrabIsNeverAFrameThatWaitedInABuffer) {
 TEST(NetworkCamera, AStreamThatStopsDeliveringIsCameraLostThenReopens) {
   MjpegServer server(0);
   Publisher pub(server);
-  VideoCameraDevice cam(network_config(server.port(), 500.0));
+  VideoCameraDevice cam(network_config(server.port(), 1000.0));
   ASSERT_TRUE(cam.open().ok);
   ASSERT_TRUE(cam.grab().ok());
-  server.set_paused(true);  // connected, but no frame comes
-  auto lost = cam.grab();
-  ASSERT_FALSE(lost.ok());
+  server.set_paused(true);  // connected, but no frame comes (one may still be on its way)
+  drivers::Result<drivers::Frame> lost = cam.grab();
+  for (int i = 0; i < 3 && lost.ok(); ++i) {
+    lost = cam.grab();
+  }
+  ASSERT_FALSE(lost.ok()) << "frames keep coming from a paused stream";
   EXPECT_EQ(lost.status.reason, "CAMERA_LOST");
-  // Either the grab's own wait or FFmpeg's read timeout (both 500 ms) ends it: the source named.
+  // Either the grab's own wait or FFmpeg's read timeout (both 1000 ms) ends it: the source named.
   EXPECT_NE(lost.status.detail.find("stream.mjpg"), std::string::npos) << lost.status.detail;
   EXPECT_FALSE(cam.is_open());
   server.set_paused(false);

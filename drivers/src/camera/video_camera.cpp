@@ -39,7 +39,9 @@ int api_of(const std::string& backend, const std::string& name) {
   if (backend == "images") return cv::CAP_IMAGES;
   if (backend == "mjpeg") return cv::CAP_OPENCV_MJPEG;
   if (is_device(name)) return cv::CAP_V4L2;
-  if (is_network(name)) return cv::CAP_FFMPEG;
+  if (is_network(name)) {
+    return cv::CAP_FFMPEG;
+  }
   return is_pattern(name) ? cv::CAP_IMAGES : cv::CAP_ANY;
 }
 
@@ -108,9 +110,10 @@ Status VideoCameraDevice::open_source(Source& s, const std::string& name) {
   };
   std::error_code ec;
   if (!all_digits(name) && !is_pattern(name) && !is_network(name) &&
-      !std::filesystem::exists(name, ec))
+      !std::filesystem::exists(name, ec)) {
     return failed(s.device() ? "no such device (v4l2-ctl --list-devices lists the cameras)"
                              : "no such file");
+  }
   cv::VideoCapture& cap = s.cap();
   bool opened = false;
   try {
@@ -128,10 +131,11 @@ Status VideoCameraDevice::open_source(Source& s, const std::string& name) {
   } catch (const cv::Exception& e) {
     return failed(std::string("OpenCV: ") + e.what());
   }
-  if (!opened || !cap.isOpened())
+  if (!opened || !cap.isOpened()) {
     return failed(s.network() ? "cannot be opened (no answer, not a video stream, or no backend "
                                 "reads it)"
                               : "cannot be opened (no backend reads it)");
+  }
   if (s.device()) {
     const std::string& f = config_.fourcc;
     cap.set(cv::CAP_PROP_FOURCC, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]));
@@ -178,7 +182,9 @@ Status VideoCameraDevice::open() {
   first_ = std::move(first);
   second_ = std::move(second);
   for (Source* src : {first_.get(), second_.get()}) {
-    if (src) src->start(clock_);  // live sources only
+    if (src) {
+      src->start(clock_);  // live sources only
+    }
   }
   return Status::success();
 }
