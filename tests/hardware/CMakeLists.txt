@@ -1,6 +1,8 @@
 # Tests of the hardware driver (issue 10): the Modbus register map and devices against libmodbus's
 # own server in process (unit), and spgd with driver.kind hardware against a Modbus regulator
-# simulator written with pymodbus, a separate process (integration).
+# simulator written with pymodbus, a separate process (integration). Every test of this folder also
+# carries the label `hardware` (ctest -L hardware).
+set_property(DIRECTORY APPEND PROPERTY LABELS hardware)
 add_library(spg_hardware_test_support STATIC modbus_test_server.cpp camera_peer/mjpeg_server.cpp)
 target_include_directories(spg_hardware_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/camera_peer)
@@ -52,5 +54,5 @@ target_compile_definitions(spg_hardware_camera PRIVATE
 target_link_libraries(spg_hardware_camera PRIVATE spg::test_support spg_dds_test_common spg_client
   GTest::gtest GTest::gtest_main spg_warnings)
 add_dependencies(spg_hardware_camera spgd spg-camera-peer spg-telemetry)
-gtest_discover_tests(spg_hardware_camera PROPERTIES LABELS "integration;hardware" TIMEOUT 120
+gtest_discover_tests(spg_hardware_camera PROPERTIES LABELS integration TIMEOUT 120
   DISCOVERY_TIMEOUT 30)
