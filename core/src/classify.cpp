@@ -46,25 +46,110 @@ double interp(const Curve& c, double x) {
   return c.y[i] + t * (c.y[i + 1] - c.y[i]);
 }
 
-/// Normalised RMS force difference over the common range; infinity without enough overlap.
-double distance(const Curve& sensed, const Curve& tmpl) {
+/// The force difference over the common range: RMS in N and relative to the sensed curve's RMS
+/// force on that range (both infinity without enough overlap).
+struct Distance {
+  double rms_n = std::numeric_limits<double>::infinity();
+  double relative = std::numeric_limits<double>::infinity();
+};
+
+Distance distance(const Curve& sensed, const Curve& tmpl) {
   const double lo = std::max(sensed.x.front(), tmpl.x.front());
   const double hi = std::min(sensed.x.back(), tmpl.x.back());
+  Distance out;
   if (!(hi - lo >= kMinOverlapMm)) {
-    return std::numeric_limits<double>::infinity();
+    return out;
   }
   double diff2 = 0.0, ref2 = 0.0;
   for (int i = 0; i < kGridPoints; ++i) {
     const double x = lo + (hi - lo) * i / (kGridPoints - 1);
-    const double ft = interp(tmpl, x);
-    const double d = interp(sensed, x) - ft;
+    const double fs = interp(sensed, x);
+    const double d = fs - interp(tmpl, x);
     diff2 += d * d;
-    ref2 += ft * ft;
+    ref2 += fs * fs;
   }
-  if (!(ref2 > 0.0)) {
-    return std::numeric_limits<double>::infinity();
+  out.rms_n = std::sqrt(diff2 / kGridPoints);
+  if (ref2 > 0.0) {
+    out.relative = std::sqrt(diff2 / ref2);
   }
-  return std::sqrt(diff2 / ref2);
+  return out;
+}
+
+/// An accepted step with its 1-sigma against a template's force at the same deformation.
+struct Observation {
+  double deformation_mm = 0.0;
+  double force_n = 0.0;
+  double sigma_n = 0.0;
+};
+
+/// The accepted steps with a usable interval: the force's own, plus the deformation's through
+/// the profile's slope there (a deformation error moves the point along the curve, and the
+/// template's force there by about that slope). Template-independent, so it favours no template.
+std::vector<Observation> observations(const StiffnessProfile& profile) {
+  std::vector<Observation> out;
+  for (const auto& s : profile.steps) {
+    if (!s.accepted || !std::isfinite(s.deformation_mm) || !std::isfinite(s.force_n)) {
+      continue;
+    }
+    const double sf = s.force_ci95_n / 1.96;
+    double k = std::isfinite(s.smoothed_stiffness_n_per_mm) ? s.smoothed_stiffness_n_per_mm
+                                                            : s.stiffness_n_per_mm;
+    if (!std::isfinite(k)) {
+      k = 0.0;
+    }
+    const double sd = std::isfinite(s.deformation_ci95_mm) ? s.deformation_ci95_mm / 1.96 : 0.0;
+    const double sigma = std::sqrt(sf * sf + k * k * sd * sd);
+    if (std::isfinite(sigma) && sigma > 0.0) {
+      out.push_back({s.deformation_mm, s.force_n, sigma});
+    }
+  }
+  return out;
+}
+
+/// Posterior probabilities (uniform prior) from the Gaussian likelihood of the observations
+/// inside every overlapping template's range; false when no observation is usable.
+bool set_probabilities(const std::vector<Observation>& obs, const std::vector<Curve>& curves,
+                       std::vector<RankEntry>& entries, std::vector<double>& loglik, int& used) {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < curves.size(); ++t) {
+    if (std::isfinite(entries[t].rms_force_n)) {
+      lo = std::max(lo, curves[t].x.front());
+      hi = std::min(hi, curves[t].x.back());
+    }
+  }
+  std::vector<const Observation*> in;
+  for (const auto& o : obs) {
+    if (o.deformation_mm >= lo && o.deformation_mm <= hi) {
+      in.push_back(&o);
+    }
+  }
+  used = static_cast<int>(in.size());
+  if (in.empty()) {
+    return false;
+  }
+  loglik.assign(curves.size(), -std::numeric_limits<double>::infinity());
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < curves.size(); ++t) {
+    if (!std::isfinite(entries[t].rms_force_n)) {
+      continue;
+    }
+    double chi2 = 0.0;
+    for (const Observation* o : in) {
+      const double z = (o->force_n - interp(curves[t], o->deformation_mm)) / o->sigma_n;
+      chi2 += z * z;
+    }
+    loglik[t] = -0.5 * chi2;
+    best = std::max(best, loglik[t]);
+  }
+  double sum = 0.0;
+  for (double l : loglik) {
+    sum += std::isfinite(l) ? std::exp(l - best) : 0.0;
+  }
+  for (std::size_t t = 0; t < curves.size(); ++t) {
+    entries[t].probability = std::isfinite(loglik[t]) ? std::exp(loglik[t] - best) / sum : 0.0;
+  }
+  return true;
 }
 
 }  // namespace
@@ -87,7 +172,8 @@ Classification classify(const StiffnessProfile& profile,
                              "the profile curve needs at least two distinct deformations");
   }
   std::set<std::string> labels;
-  Classification out;
+  std::vector<RankEntry> entries;
+  std::vector<Curve> curves;
   for (const auto& t : templates) {
     if (t.label.empty() || !labels.insert(t.label).second) {
       throw InvalidArgument("BAD_TEMPLATE",
@@ -102,24 +188,44 @@ Classification classify(const StiffnessProfile& profile,
       any_force = any_force || p.force_n != 0.0;
       tp.emplace_back(p.deformation_mm, p.force_n);
     }
-    const Curve tc = make_curve(tp);
+    Curve tc = make_curve(tp);
     if (tc.x.size() < 2 || !any_force) {
       throw InvalidArgument(
           "BAD_TEMPLATE", "template '" + t.label + "' needs two distinct deformations and a force");
     }
     RankEntry e;
     e.label = t.label;
-    e.distance = distance(sensed, tc);
+    const Distance d = distance(sensed, tc);
+    e.rms_force_n = d.rms_n;
+    e.distance = d.relative;
     e.score = std::isfinite(e.distance) ? 1.0 / (1.0 + e.distance) : 0.0;
-    out.ranking.push_back(e);
+    entries.push_back(e);
+    curves.push_back(std::move(tc));
   }
-  std::stable_sort(out.ranking.begin(), out.ranking.end(),
-                   [](const RankEntry& a, const RankEntry& b) { return a.score > b.score; });
+  Classification out;
+  std::vector<double> loglik;
+  const bool probable =
+      set_probabilities(observations(profile), curves, entries, loglik, out.probability_steps);
+  // Best first: the most probable (ties by score), or by score without intervals.
+  std::vector<std::size_t> order(entries.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (probable && loglik[a] != loglik[b]) {
+      return loglik[a] > loglik[b];
+    }
+    return entries[a].score > entries[b].score;
+  });
+  for (std::size_t i : order) {
+    out.ranking.push_back(entries[i]);
+  }
   const RankEntry& best = out.ranking.front();
   if (best.score > 0.0) {
     out.label = best.label;
     out.score = best.score;
     out.margin = out.ranking.size() > 1 ? best.score - out.ranking[1].score : best.score;
+    out.probability = best.probability;
   }
   return out;
 }
