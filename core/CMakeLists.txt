@@ -10,7 +10,8 @@ file(READ ${SPG_CALIBRATION_FILE} SPG_CALIBRATION_CSV)
 configure_file(src/study_tables.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp @ONLY)
 add_library(spg_core STATIC
   src/error.cpp src/spa_model.cpp src/spa_fit.cpp src/default_model.cpp src/sensing.cpp
-  src/sensing_uncertainty.cpp src/planner.cpp src/classify.cpp src/stats.cpp src/text_util.cpp
+  src/sensing_uncertainty.cpp src/planner.cpp src/profile_estimator.cpp src/classify.cpp
+  src/stats.cpp src/text_util.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/study_tables.cpp)
 add_library(spg::core ALIAS spg_core)
 target_include_directories(spg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
