@@ -122,12 +122,18 @@ void print_profile(std::ostream& out, const v1::StiffnessProfile& profile) {
 
 void print_classification(std::ostream& out, const v1::Classification& c) {
   out << "classification: " << (c.label().empty() ? "(none)" : c.label()) << "  score "
-      << num(c.score()) << "  margin " << num(c.margin()) << '\n';
+      << num(c.score()) << "  margin " << num(c.margin());
+  if (c.has_probability()) {
+    out << "  probability " << num(c.probability()) << " (" << c.probability_steps() << " steps)";
+  }
+  out << '\n';
   if (c.ranking().empty()) return;
-  Table table({"rank", "template", "score", "distance"});
+  Table table({"rank", "template", "probability", "score", "distance", "rms_force_n"});
   int rank = 0;
   for (const auto& r : c.ranking()) {
-    table.add({std::to_string(++rank), r.label(), num(r.score()), num(r.distance(), 4)});
+    table.add({std::to_string(++rank), r.label(), r.has_probability() ? num(r.probability()) : "-",
+               num(r.score()), num(r.distance(), 4),
+               r.has_rms_force_n() ? num(r.rms_force_n(), 4) : "-"});
   }
   table.print(out);
 }

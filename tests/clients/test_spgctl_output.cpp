@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app.hpp"
+#include "format.hpp"
 #include "output.hpp"
 #include "spg/test/files.hpp"
 
@@ -136,3 +137,32 @@ TEST(SpgctlTemplates, StudyTableColumnsMatchTheFile) {
 }
 
 }  // namespace
+
+TEST(SpgctlClassification, PrintsTheProbabilities) {
+  spg::v1::Classification c;
+  c.set_label("slim");
+  c.set_score(0.7);
+  c.set_margin(0.05);
+  c.set_probability(0.5);
+  c.set_probability_steps(9);
+  for (const char* label : {"slim", "thin"}) {
+    auto* r = c.add_ranking();
+    r->set_label(label);
+    r->set_score(0.7);
+    r->set_probability(0.5);
+    r->set_rms_force_n(0.0123);
+  }
+  std::ostringstream out;
+  spg::ctl::print_classification(out, c);
+  EXPECT_NE(out.str().find("probability 0.500 (9 steps)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("rms_force_n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("0.0123"), std::string::npos) << out.str();
+  // A profile stored before the probabilities: no probability printed, "-" in the table.
+  spg::v1::Classification old;
+  old.set_label("slim");
+  old.add_ranking()->set_label("slim");
+  std::ostringstream shown;
+  spg::ctl::print_classification(shown, old);
+  EXPECT_EQ(shown.str().find("probability 0"), std::string::npos) << shown.str();
+  EXPECT_NE(shown.str().find(" -"), std::string::npos) << shown.str();
+}

@@ -2,11 +2,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "spg/core/error.hpp"
 #include "spg/storage/storage.hpp"
+#include "spg/wire/convert.hpp"
 
 namespace spg::storage {
 namespace {
@@ -308,6 +310,37 @@ TEST_F(TempDb, LatestProfileFromMemoryFollowsAddsAndDeletes) {
   EXPECT_THROW(s.get_profile(second.id), NotFound);
   s.delete_profile(first.id);
   EXPECT_THROW(s.latest_profile(), FailedPrecondition);
+}
+
+// The classification's probabilities (issue 11) are new fields of the stored message: a profile
+// stored before them reads NaN (unknown), not 0, and new ones round-trip.
+TEST_F(TempDb, ClassificationProbabilitiesRoundTripAndOldProfilesReadUnknown) {
+  v1::StiffnessProfile old;
+  old.mutable_classification()->set_label("thin");
+  auto* r = old.mutable_classification()->add_ranking();
+  r->set_label("thin");
+  r->set_score(0.8);
+  r->set_distance(0.25);
+  const auto read = wire::stored_profile_from_proto(old);
+  EXPECT_TRUE(std::isnan(read.classification.probability));
+  ASSERT_EQ(read.classification.ranking.size(), 1u);
+  EXPECT_TRUE(std::isnan(read.classification.ranking[0].probability));
+  EXPECT_TRUE(std::isnan(read.classification.ranking[0].rms_force_n));
+  EXPECT_DOUBLE_EQ(read.classification.ranking[0].distance, 0.25);
+
+  Storage s(path());
+  StoredProfile p = profile(1.3);
+  p.classification.probability = 0.75;
+  p.classification.probability_steps = 7;
+  p.classification.ranking = {{"thin", 0.8, 0.25, 0.04, 0.75}, {"slim", 0.6, 0.6, 0.1, 0.25}};
+  const auto id = s.add_profile(p).id;
+  Storage again(path());
+  const auto back = again.get_profile(id).classification;
+  EXPECT_DOUBLE_EQ(back.probability, 0.75);
+  EXPECT_EQ(back.probability_steps, 7);
+  ASSERT_EQ(back.ranking.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.ranking[1].probability, 0.25);
+  EXPECT_DOUBLE_EQ(back.ranking[1].rms_force_n, 0.1);
 }
 
 }  // namespace

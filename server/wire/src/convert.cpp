@@ -1,5 +1,7 @@
 #include "spg/wire/convert.hpp"
 
+#include <algorithm>
+
 namespace spg::wire {
 
 v1::SpaLine to_proto(const SpaLine& l) {
@@ -149,11 +151,15 @@ v1::Classification to_proto(const Classification& c) {
   p.set_label(c.label);
   p.set_score(c.score);
   p.set_margin(c.margin);
+  p.set_probability(c.probability);
+  p.set_probability_steps(static_cast<std::uint32_t>(std::max(0, c.probability_steps)));
   for (const auto& r : c.ranking) {
     auto* q = p.add_ranking();
     q->set_label(r.label);
     q->set_score(r.score);
     q->set_distance(r.distance);
+    q->set_rms_force_n(r.rms_force_n);
+    q->set_probability(r.probability);
   }
   return p;
 }
@@ -208,7 +214,14 @@ Classification from_proto(const v1::Classification& p) {
   c.label = p.label();
   c.score = p.score();
   c.margin = p.margin();
-  for (const auto& r : p.ranking()) c.ranking.push_back({r.label(), r.score(), r.distance()});
+  // Profiles stored before issue 11 carry neither: unknown, not 0.
+  c.probability = p.has_probability() ? p.probability() : kNaN;
+  c.probability_steps = static_cast<int>(p.probability_steps());
+  for (const auto& r : p.ranking()) {
+    c.ranking.push_back({r.label(), r.score(), r.distance(),
+                         r.has_rms_force_n() ? r.rms_force_n() : kNaN,
+                         r.has_probability() ? r.probability() : kNaN});
+  }
   return c;
 }
 
