@@ -41,4 +41,17 @@ StiffnessTemplate simulated_compression_test(const MockConfig& config,
   return t;
 }
 
+std::vector<StiffnessTemplate> mock_tube_templates(const MockConfig& config) {
+  std::vector<StiffnessTemplate> out;
+  CompressionTestPlan plan;
+  plan.seed = config.seed;
+  for (MockObject tube :
+       {MockObject::kThin, MockObject::kSlim, MockObject::kMedium, MockObject::kThick}) {
+    MockConfig c = config;
+    c.object = tube;
+    out.push_back(simulated_compression_test(c, plan));
+  }
+  return out;
+}
+
 }  // namespace spg::drivers

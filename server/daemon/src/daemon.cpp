@@ -25,6 +25,7 @@
 #include "spg/core/study_tables.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/drivers/factory.hpp"
+#include "spg/drivers/mock.hpp"
 #include "spg/server/supervisor.hpp"
 #include "spg/storage/storage.hpp"
 #include "telemetry_sink.hpp"
@@ -40,20 +41,6 @@ std::string read_file(const std::string& path) {
   return os.str();
 }
 
-void seed(storage::Storage& storage, const DaemonConfig& cfg) {
-  domain::StoredModel model;
-  model.model = default_srt_m3064_model();
-  model.name = "SRT M3064 (study, Table 4)";
-  model.source = "builtin";
-  const std::string csv =
-      cfg.templates_path.empty() ? study_compression_tests_csv() : read_file(cfg.templates_path);
-  std::vector<domain::StoredTemplate> templates;
-  for (auto& t : parse_compression_csv(csv)) templates.push_back({std::move(t), "builtin", 0});
-  if (storage.seed_if_new(std::move(model), templates))
-    spdlog::info("first start: stored the SRT M3064 model (active) and {} templates",
-                 templates.size());
-}
-
 drivers::DriverParams driver_params(const DaemonConfig& cfg) {
   drivers::DriverParams params;
   for (const auto& [key, value] : cfg.driver_params) {
@@ -66,11 +53,40 @@ drivers::DriverParams driver_params(const DaemonConfig& cfg) {
   return params;
 }
 
+void seed(storage::Storage& storage, const DaemonConfig& cfg) {
+  domain::StoredModel model;
+  model.model = default_srt_m3064_model();
+  model.name = "SRT M3064 (study, Table 4)";
+  model.source = "builtin";
+  const std::vector<domain::StoredTemplate> templates = seed_templates(cfg);
+  if (storage.seed_if_new(std::move(model), templates))
+    spdlog::info("first start: stored the SRT M3064 model (active) and {} templates ({})",
+                 templates.size(), templates.empty() ? "none" : templates.front().source);
+}
+
 void check(const drivers::Status& s, const std::string& what) {
   if (!s.ok) throw Unavailable(s.reason, "driver " + what + " failed: " + s.detail);
 }
 
 }  // namespace
+
+std::vector<domain::StoredTemplate> seed_templates(const DaemonConfig& cfg) {
+  std::vector<domain::StoredTemplate> out;
+  if (!cfg.templates_path.empty()) {
+    for (auto& t : parse_compression_csv(read_file(cfg.templates_path)))
+      out.push_back({std::move(t), "builtin", 0});
+  } else if (cfg.driver_kind == "mock") {
+    // The mock's objects are defined by Table 18: measured by their own simulated compression
+    // test, so that classification on the mock is not checked against its own definition.
+    const auto config = drivers::MockConfig::from_params(driver_params(cfg));
+    for (auto& t : drivers::mock_tube_templates(config))
+      out.push_back({std::move(t), "mock_compression_test", 0});
+  } else {
+    for (auto& t : parse_compression_csv(study_compression_tests_csv()))
+      out.push_back({std::move(t), "builtin", 0});
+  }
+  return out;
+}
 
 struct Daemon::Impl {
   DaemonConfig config;

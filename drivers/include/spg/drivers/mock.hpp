@@ -139,6 +139,11 @@ struct CompressionTestPlan {
 StiffnessTemplate simulated_compression_test(const MockConfig& config,
                                              const CompressionTestPlan& plan = {});
 
+/// The mock's four tubes (thin, slim, medium, thick), each measured by
+/// simulated_compression_test() with the config's creep, hysteresis and load cell (the config's
+/// object is ignored; plan.seed is the config's seed): the templates the daemon seeds on the mock.
+std::vector<StiffnessTemplate> mock_tube_templates(const MockConfig& config);
+
 class MockDriver final : public Driver {
  public:
   explicit MockDriver(MockConfig config);

@@ -5,7 +5,9 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "spg/domain/records.hpp"
 #include "spg/server/config.hpp"
 
 namespace spg::server {
@@ -41,6 +43,13 @@ class Daemon {
  private:
   std::unique_ptr<Impl> impl_;
 };
+
+/// The templates a first start seeds (docs/daemon.md, "First start"): `storage.templates` if set;
+/// else, with driver.kind mock, the mock's four tubes measured by their own simulated compression
+/// test (source "mock_compression_test": the mock's objects are the study's Table 18, so Table 18
+/// as templates would check the mock against its own definition); else (real hardware, replay)
+/// the study's Table 18 (source "builtin"). Throws spg::Error on a bad table or mock parameter.
+std::vector<domain::StoredTemplate> seed_templates(const DaemonConfig& config);
 
 /// Writes text to path atomically (temporary file + rename). Throws spg::Unavailable.
 void write_file_atomically(const std::string& path, const std::string& text);
