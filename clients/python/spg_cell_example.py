@@ -139,7 +139,8 @@ def main():
                   f"{fmt(s.deformation_mm):>11} {fmt(s.force_n):>8} "
                   f"{fmt(s.stiffness_n_per_mm):>7} {'' if s.accepted else s.reason}")
         c = profile.classification
-        print(f"classified as {c.label or '(none)'} (score {fmt(c.score)}); ranking: "
+        print(f"classified as {c.label or '(none)'} (score {fmt(c.score)}, probability "
+              f"{fmt(c.probability) if c.HasField('probability') else '-'}); ranking: "
               + ", ".join(f"{r.label} {fmt(r.score)}" for r in c.ranking))
 
         grasp = client.grasp(force_n=args.force, profile_id=profile.id,

@@ -31,6 +31,7 @@ void print_grasp(std::ostream& out, const v1::GraspResponse& r) {
   f.add("measured_deflection_mm", num(r.measured_deflection_mm()));
   f.add("measured_deformation_mm", num(r.measured_deformation_mm()));
   f.add("measured_force_n", num(r.measured_force_n()));
+  if (!r.revised_profile_id().empty()) f.add("revised_profile", r.revised_profile_id());
   f.print(out);
   if (r.iterations().empty()) return;
   Table t({"iteration", "pressure_kpa", "deflection_mm", "deformation_mm", "force_n", "error"});

@@ -104,6 +104,11 @@ void print_profile(std::ostream& out, const v1::StiffnessProfile& profile) {
   if (!profile.name().empty()) fields.add("name", profile.name());
   fields.add("model", profile.model_id());
   fields.add("created", time_text(profile.create_time()));
+  if (profile.revision() > 0) {
+    fields.add("revision", std::to_string(profile.revision()) + " of " + profile.revised_from() +
+                               " by " + profile.revised_by_operation() + " (" +
+                               std::to_string(profile.estimator_updates()) + " measurements)");
+  }
   fields.add("gap_mm", num(profile.gap_mm()) + "  (left " + num(profile.left_gap_mm()) +
                            ", right " + num(profile.right_gap_mm()) + ")");
   fields.add("object_width_mm", num(profile.object_width_mm()));

@@ -229,6 +229,7 @@ v1::GraspResponse to_response(const domain::GraspResult& g) {
   }
   r.set_profile_id(g.profile_id);
   r.set_operation_id(g.operation_id);
+  r.set_revised_profile_id(g.revised_profile_id);
   return r;
 }
 

@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "oplog.hpp"
+#include "spg/core/classify.hpp"
 #include "spg/core/planner.hpp"
+#include "spg/core/profile_estimator.hpp"
 #include "spg/domain/validate.hpp"
 #include "spg/procedures/grasp_loop.hpp"
 
@@ -73,6 +75,36 @@ Progress reading_progress(const procedures::TipReading& m, const std::string& op
 }
 
 }  // namespace
+
+std::optional<StoredProfile> Controller::revise_profile(
+    const StoredProfile& stored, const SpaModel& model,
+    const std::vector<GraspIteration>& iterations, const std::string& op_id) const {
+  // The closed loop's measurements refine the profile it planned on (docs/planning.md, "Online
+  // estimate"); a profile the estimator cannot use is simply not revised.
+  std::optional<ProfileEstimator> estimator;
+  try {
+    estimator.emplace(stored.profile, model);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+  for (const auto& it : iterations) {
+    if (std::isfinite(it.applied_pressure_kpa) && std::isfinite(it.measured_deflection_mm))
+      (void)estimator->update(it.applied_pressure_kpa, it.measured_deflection_mm);
+  }
+  if (estimator->updates() == 0) return std::nullopt;
+  StoredProfile out;
+  out.profile = estimator->revised();
+  out.name = stored.name;
+  out.model_id = stored.model_id;
+  out.revision = stored.revision + 1;
+  out.revised_from = stored.id;
+  out.revised_by_operation = op_id;
+  out.estimator_updates = static_cast<std::uint32_t>(estimator->updates());
+  std::vector<StiffnessTemplate> templates;
+  for (auto& t : storage_.all_templates()) templates.push_back(std::move(t.tmpl));
+  if (!templates.empty()) out.classification = classify(out.profile, templates);
+  return out;
+}
 
 GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ctx) {
   // A plan stores nothing: its log row is written once, at its end.
@@ -148,6 +180,16 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
       result.measured_deflection_mm = run.last.deflection_mm;
       result.measured_deformation_mm = run.measured_deformation_mm;
       result.measured_force_n = run.last.force_n;
+    }
+    if (command.closed_loop && stored) {
+      if (auto revised = revise_profile(*stored, spa, run.iterations, op.id)) {
+        check_caller(ctx, "the revised profile");
+        *revised = storage_.add_profile(std::move(*revised), op.id);
+        op.result_id = revised->id;
+        op.closed = true;
+        result.revised_profile_id = revised->id;
+        if (sink_) sink_->profile(revised->profile, revised->id, revised->classification.label);
+      }
     }
     return result;
   });

@@ -266,6 +266,10 @@ v1::StiffnessProfile to_proto(const domain::StoredProfile& s) {
   p.set_model_id(s.model_id);
   *p.mutable_classification() = to_proto(s.classification);
   set_time(p.mutable_create_time(), s.created_unix_ms);
+  p.set_revision(s.revision);
+  p.set_revised_from(s.revised_from);
+  p.set_revised_by_operation(s.revised_by_operation);
+  p.set_estimator_updates(s.estimator_updates);
   return p;
 }
 
@@ -277,6 +281,10 @@ domain::StoredProfile stored_profile_from_proto(const v1::StiffnessProfile& p) {
   s.profile = from_proto(p);
   s.classification = from_proto(p.classification());
   s.created_unix_ms = unix_ms(p.create_time());
+  s.revision = p.revision();
+  s.revised_from = p.revised_from();
+  s.revised_by_operation = p.revised_by_operation();
+  s.estimator_updates = p.estimator_updates();
   return s;
 }
 

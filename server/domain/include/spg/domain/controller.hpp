@@ -104,6 +104,11 @@ class Controller {
   template <typename Body>
   auto logged(const std::string& name, const CallContext& ctx, bool record_at_end, Body&& body);
 
+  /// The profile revised by the online estimate from a closed-loop grasp's iterations, not yet
+  /// stored; nullopt when no iteration could be used.
+  std::optional<StoredProfile> revise_profile(const StoredProfile& stored, const SpaModel& model,
+                                              const std::vector<GraspIteration>& iterations,
+                                              const std::string& op_id) const;
   StiffnessProfile run_sensing(const SenseCommand& command, const CallContext& ctx, const Op& op,
                                const GripperModel& model);
   /// Records a sweep frame's deflections and the model force in measurement_.

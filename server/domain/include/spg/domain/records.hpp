@@ -33,11 +33,17 @@ struct StoredProfile {
   StiffnessProfile profile;
   Classification classification;
   std::int64_t created_unix_ms = 0;
+  /// 0: as sensed; n: the n-th revision of `revised_from` by the online estimate of the
+  /// closed-loop grasp `revised_by_operation` (docs/planning.md, "Online estimate").
+  std::uint32_t revision = 0;
+  std::string revised_from;
+  std::string revised_by_operation;
+  std::uint32_t estimator_updates = 0;
 };
 
 struct StoredTemplate {
   StiffnessTemplate tmpl;
-  std::string source;  ///< "builtin", "import"
+  std::string source;  ///< "builtin", "import", "mock_compression_test"
   std::int64_t created_unix_ms = 0;
 };
 

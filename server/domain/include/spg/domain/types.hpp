@@ -123,6 +123,9 @@ struct GraspResult {
   std::vector<GraspIteration> iterations;
   std::string profile_id;
   std::string operation_id;
+  /// The revision of the profile stored from this closed-loop grasp's measurements (docs/
+  /// planning.md, "Online estimate"); empty when none was made.
+  std::string revised_profile_id;
 };
 
 // ---- Release / Stop ----
