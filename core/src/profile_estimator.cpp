@@ -76,7 +76,11 @@ ProfileEstimator::ProfileEstimator(StiffnessProfile profile, SpaModel model,
     deformation_.x.push_back(s.deformation_mm);
     force_.x.push_back(s.force_n);
     sd.push_back(sigma_or(s.deformation_ci95_mm, options.default_deformation_sigma_mm));
-    sf.push_back(sigma_or(s.force_ci95_n, options.default_force_sigma_n));
+    // The force's prior without the model's prediction error: that error is common to the
+    // sweep and the closed loop (both evaluate this model) and cancels in every innovation.
+    const double f_sigma =
+        std::sqrt(force_noise_variance(s.pressure_kpa, s.deflection_mm, sd.back()));
+    sf.push_back(positive(f_sigma) ? f_sigma : options.default_force_sigma_n);
   }
   if (pressures_.empty()) {
     throw FailedPrecondition("PROFILE_UNUSABLE", "the profile has no accepted step");
@@ -107,6 +111,25 @@ std::vector<double> ProfileEstimator::weights(double pressure_kpa) const {
   return h;
 }
 
+double ProfileEstimator::force_noise_variance(double pressure_kpa, double deflection_mm,
+                                              double deflection_sigma_mm) const {
+  // The deflection through the line's slope, the pressure through dF/dP (a central difference
+  // inside the model's pressures). NaN when the model cannot answer.
+  if (!std::isfinite(pressure_kpa) || !std::isfinite(deflection_mm) || deflection_mm < 0.0 ||
+      pressure_kpa < model_.min_pressure_kpa() || pressure_kpa > model_.max_pressure_kpa()) {
+    return kNaN;
+  }
+  const double a = model_.line_at(pressure_kpa).slope_n_per_mm;
+  const double lo = std::max(model_.min_pressure_kpa(), pressure_kpa - 1.0);
+  const double hi = std::min(model_.max_pressure_kpa(), pressure_kpa + 1.0);
+  const double dfdp = hi > lo ? (model_.extrapolated_force_n(deflection_mm, hi) -
+                                 model_.extrapolated_force_n(deflection_mm, lo)) /
+                                    (hi - lo)
+                              : 0.0;
+  const double sp = options_.pressure_sigma_kpa;
+  return a * a * deflection_sigma_mm * deflection_sigma_mm + dfdp * dfdp * sp * sp;
+}
+
 EstimatorUpdate ProfileEstimator::update(double pressure_kpa, double deflection_mm) {
   if (!std::isfinite(pressure_kpa) || !std::isfinite(deflection_mm)) {
     throw InvalidArgument("NON_FINITE", "estimator input must be finite");
@@ -120,18 +143,8 @@ EstimatorUpdate ProfileEstimator::update(double pressure_kpa, double deflection_
   }
   out.deformation_mm = deflection_mm - profile_.gap_mm;
   out.force_n = model_.extrapolated_force_n(deflection_mm, pressure_kpa);
-  // The measurement's noise: the deflection through the line's slope, the pressure through
-  // dF/dP (a central difference inside the model's pressures).
-  const double a = model_.line_at(pressure_kpa).slope_n_per_mm;
-  const double lo = std::max(model_.min_pressure_kpa(), pressure_kpa - 1.0);
-  const double hi = std::min(model_.max_pressure_kpa(), pressure_kpa + 1.0);
-  const double dfdp = hi > lo ? (model_.extrapolated_force_n(deflection_mm, hi) -
-                                 model_.extrapolated_force_n(deflection_mm, lo)) /
-                                    (hi - lo)
-                              : 0.0;
   const double sd = options_.deflection_sigma_mm;
-  const double sp = options_.pressure_sigma_kpa;
-  const double rf = a * a * sd * sd + dfdp * dfdp * sp * sp;
+  const double rf = force_noise_variance(pressure_kpa, deflection_mm, sd);
   out.deformation_innovation_mm = deformation_.update(h, out.deformation_mm, sd * sd);
   out.force_innovation_n = force_.update(h, out.force_n, std::max(rf, 1e-8));
   out.used = true;

@@ -18,7 +18,8 @@ struct ProfileEstimatorOptions {
   /// rest tips, edges, scale, the object's creep; docs/sensing.md): an observation at one
   /// pressure also corrects the others by this correlation.
   double shared_fraction = 0.5;
-  /// Prior 1-sigma of a knot without an interval (NaN half widths).
+  /// Prior 1-sigma of a knot without an interval (NaN half widths) or whose force noise the
+  /// model cannot evaluate.
   double default_force_sigma_n = 0.02;
   double default_deformation_sigma_mm = 0.1;
 };
@@ -64,6 +65,8 @@ class ProfileEstimator {
     double update(const std::vector<double>& h, double z, double r);
   };
   std::vector<double> weights(double pressure_kpa) const;
+  double force_noise_variance(double pressure_kpa, double deflection_mm,
+                              double deflection_sigma_mm) const;
 
   StiffnessProfile profile_;
   SpaModel model_;
