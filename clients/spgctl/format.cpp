@@ -104,6 +104,11 @@ void print_profile(std::ostream& out, const v1::StiffnessProfile& profile) {
   if (!profile.name().empty()) fields.add("name", profile.name());
   fields.add("model", profile.model_id());
   fields.add("created", time_text(profile.create_time()));
+  if (profile.revision() > 0) {
+    fields.add("revision", std::to_string(profile.revision()) + " of " + profile.revised_from() +
+                               " by " + profile.revised_by_operation() + " (" +
+                               std::to_string(profile.estimator_updates()) + " measurements)");
+  }
   fields.add("gap_mm", num(profile.gap_mm()) + "  (left " + num(profile.left_gap_mm()) +
                            ", right " + num(profile.right_gap_mm()) + ")");
   fields.add("object_width_mm", num(profile.object_width_mm()));
@@ -122,12 +127,18 @@ void print_profile(std::ostream& out, const v1::StiffnessProfile& profile) {
 
 void print_classification(std::ostream& out, const v1::Classification& c) {
   out << "classification: " << (c.label().empty() ? "(none)" : c.label()) << "  score "
-      << num(c.score()) << "  margin " << num(c.margin()) << '\n';
+      << num(c.score()) << "  margin " << num(c.margin());
+  if (c.has_probability()) {
+    out << "  probability " << num(c.probability()) << " (" << c.probability_steps() << " steps)";
+  }
+  out << '\n';
   if (c.ranking().empty()) return;
-  Table table({"rank", "template", "score", "distance"});
+  Table table({"rank", "template", "probability", "score", "distance", "rms_force_n"});
   int rank = 0;
   for (const auto& r : c.ranking()) {
-    table.add({std::to_string(++rank), r.label(), num(r.score()), num(r.distance(), 4)});
+    table.add({std::to_string(++rank), r.label(), r.has_probability() ? num(r.probability()) : "-",
+               num(r.score()), num(r.distance(), 4),
+               r.has_rms_force_n() ? num(r.rms_force_n(), 4) : "-"});
   }
   table.print(out);
 }

@@ -1,5 +1,7 @@
 #include "spg/wire/convert.hpp"
 
+#include <algorithm>
+
 namespace spg::wire {
 
 v1::SpaLine to_proto(const SpaLine& l) {
@@ -149,11 +151,15 @@ v1::Classification to_proto(const Classification& c) {
   p.set_label(c.label);
   p.set_score(c.score);
   p.set_margin(c.margin);
+  p.set_probability(c.probability);
+  p.set_probability_steps(static_cast<std::uint32_t>(std::max(0, c.probability_steps)));
   for (const auto& r : c.ranking) {
     auto* q = p.add_ranking();
     q->set_label(r.label);
     q->set_score(r.score);
     q->set_distance(r.distance);
+    q->set_rms_force_n(r.rms_force_n);
+    q->set_probability(r.probability);
   }
   return p;
 }
@@ -208,7 +214,14 @@ Classification from_proto(const v1::Classification& p) {
   c.label = p.label();
   c.score = p.score();
   c.margin = p.margin();
-  for (const auto& r : p.ranking()) c.ranking.push_back({r.label(), r.score(), r.distance()});
+  // Profiles stored before issue 11 carry neither: unknown, not 0.
+  c.probability = p.has_probability() ? p.probability() : kNaN;
+  c.probability_steps = static_cast<int>(p.probability_steps());
+  for (const auto& r : p.ranking()) {
+    c.ranking.push_back({r.label(), r.score(), r.distance(),
+                         r.has_rms_force_n() ? r.rms_force_n() : kNaN,
+                         r.has_probability() ? r.probability() : kNaN});
+  }
   return c;
 }
 
@@ -253,6 +266,10 @@ v1::StiffnessProfile to_proto(const domain::StoredProfile& s) {
   p.set_model_id(s.model_id);
   *p.mutable_classification() = to_proto(s.classification);
   set_time(p.mutable_create_time(), s.created_unix_ms);
+  p.set_revision(s.revision);
+  p.set_revised_from(s.revised_from);
+  p.set_revised_by_operation(s.revised_by_operation);
+  p.set_estimator_updates(s.estimator_updates);
   return p;
 }
 
@@ -264,6 +281,10 @@ domain::StoredProfile stored_profile_from_proto(const v1::StiffnessProfile& p) {
   s.profile = from_proto(p);
   s.classification = from_proto(p.classification());
   s.created_unix_ms = unix_ms(p.create_time());
+  s.revision = p.revision();
+  s.revised_from = p.revised_from();
+  s.revised_by_operation = p.revised_by_operation();
+  s.estimator_updates = p.estimator_updates();
   return s;
 }
 
