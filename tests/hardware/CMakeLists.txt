@@ -73,7 +73,8 @@ gtest_discover_tests(spg_hardware_rtu PROPERTIES LABELS integration TIMEOUT 120
 
 # spgd with the hardware driver, the regulator simulator and the camera peer (camera_cell.cpp):
 # the whole job with the camera in the loop, and a camera lost through the daemon and DDS.
-add_executable(spg_hardware_camera test_spgd_camera.cpp test_camera_lost.cpp camera_cell.cpp
+add_executable(spg_hardware_camera test_spgd_camera.cpp test_camera_lost.cpp
+  test_regulator_lost_sweep.cpp camera_cell.cpp
   sim_cell.cpp)
 target_compile_definitions(spg_hardware_camera PRIVATE
   SPG_TEST_SPGD="$<TARGET_FILE:spgd>"
