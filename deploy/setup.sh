@@ -26,6 +26,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang-14 libclang-rt-14-dev
   # lint: the formatting check of the suite (tests/lint), clang-tidy for tests/lint/clang_tidy.sh
   clang-format-14 clang-tidy-14
+  # deploy/spgd.service checked offline (systemd-analyze verify / security, tests/package)
+  systemd
   # Python client package (built with setuptools, installed with pip in a test, no index),
   # the example, and plotting
   python3 python3-grpcio python3-protobuf python3-setuptools python3-wheel python3-pip gnuplot-nox

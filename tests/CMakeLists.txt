@@ -27,3 +27,11 @@ add_test(NAME package.deb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_deb.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/package_deb)
 set_tests_properties(package.deb PROPERTIES LABELS integration TIMEOUT 600)
+
+# deploy/spgd.service checked offline by systemd-analyze (verify with ExecStart at the built spgd,
+# and systemd's reading of the network confinement); skipped without systemd-analyze.
+add_test(NAME deploy.systemd_unit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_systemd_unit.sh
+                 ${PROJECT_SOURCE_DIR}/deploy/spgd.service $<TARGET_FILE:spgd>)
+set_tests_properties(deploy.systemd_unit PROPERTIES LABELS integration TIMEOUT 120
+                     SKIP_RETURN_CODE 77)
