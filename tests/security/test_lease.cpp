@@ -102,3 +102,46 @@ TEST_F(LeaseTest, IdsAreRandomHex) {
 
 }  // namespace
 }  // namespace spg::access
+
+namespace spg::access {
+namespace {
+
+// The telemetry's copy (snapshot) follows every change; expected values are hand-computed from
+// the injected clock, and status() must agree at each step.
+TEST_F(LeaseTest, SnapshotFollowsEveryChange) {
+  const auto same_as_status = [this](const char* step) {
+    const LeaseStatus a = leases.snapshot(), b = leases.status();
+    EXPECT_EQ(a.held, b.held) << step;
+    EXPECT_EQ(a.expired, b.expired) << step;
+    EXPECT_EQ(a.holder, b.holder) << step;
+    EXPECT_EQ(a.remaining, b.remaining) << step;
+    return a;
+  };
+  EXPECT_FALSE(same_as_status("nobody").held);
+  const Lease a = leases.acquire("alice");
+  advance(2500);
+  LeaseStatus s = same_as_status("acquired");
+  EXPECT_TRUE(s.held);
+  EXPECT_EQ(s.holder, "alice");
+  EXPECT_EQ(s.remaining, milliseconds(7500));
+  leases.retain("alice", a.id);
+  advance(1000);
+  EXPECT_EQ(same_as_status("retained").remaining, milliseconds(9000));
+  advance(9000);
+  s = same_as_status("expired");
+  EXPECT_TRUE(s.held && s.expired);
+  EXPECT_EQ(s.remaining, milliseconds(0));
+  leases.give_back("alice", a.id);
+  s = same_as_status("returned");
+  EXPECT_FALSE(s.held);
+  EXPECT_EQ(s.holder, "");
+  leases.acquire("bob");
+  leases.take("admin");
+  advance(100);
+  s = same_as_status("taken");
+  EXPECT_EQ(s.holder, "admin");
+  EXPECT_EQ(s.remaining, milliseconds(9900));
+}
+
+}  // namespace
+}  // namespace spg::access

@@ -50,7 +50,15 @@ Lease LeaseManager::issue_locked(const std::string& who) {
   id_ = random_id();
   holder_ = who;
   expires_ = now() + timeout_;
+  publish_locked();
   return Lease{id_, holder_, timeout_};
+}
+
+void LeaseManager::publish_locked() {
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  snap_held_ = !id_.empty();
+  snap_holder_ = holder_;
+  snap_expires_ = expires_;
 }
 
 Lease LeaseManager::acquire(const std::string& who) {
@@ -87,6 +95,7 @@ Lease LeaseManager::retain(const std::string& who, const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
   check_locked(who, id, false);
   expires_ = now() + timeout_;
+  publish_locked();
   return Lease{id_, holder_, timeout_};
 }
 
@@ -96,6 +105,7 @@ void LeaseManager::give_back(const std::string& who, const std::string& id) {
   spdlog::info("lease returned by '{}'", who);
   id_.clear();
   holder_.clear();
+  publish_locked();
 }
 
 Lease LeaseManager::take(const std::string& who, std::string* previous_holder) {
@@ -120,6 +130,22 @@ LeaseStatus LeaseManager::status() const {
   s.holder = holder_;
   s.expired = t >= expires_;
   if (!s.expired) s.remaining = duration_cast<milliseconds>(expires_ - t);
+  return s;
+}
+
+LeaseStatus LeaseManager::snapshot() const {
+  LeaseStatus s;
+  std::chrono::steady_clock::time_point expires;
+  {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    if (!snap_held_) return s;
+    s.holder = snap_holder_;
+    expires = snap_expires_;
+  }
+  const auto t = now();
+  s.held = true;
+  s.expired = t >= expires;
+  if (!s.expired) s.remaining = duration_cast<milliseconds>(expires - t);
   return s;
 }
 

@@ -49,12 +49,18 @@ class LeaseManager {
   void require(const std::string& who, const std::string& id) const;
 
   LeaseStatus status() const;
+  /// The same as status() for the telemetry thread, without the lock that require() (every
+  /// motion) and GetState take: a copy kept under a lock of its own, written only when the lease
+  /// changes (acquire, retain, give_back, take). Expiry is evaluated at the call, as status() does.
+  LeaseStatus snapshot() const;
 
  private:
   std::chrono::steady_clock::time_point now() const;
   /// The lease `id` of `who`, live; throws otherwise. Caller holds mutex_.
   void check_locked(const std::string& who, const std::string& id, bool allow_expired) const;
   Lease issue_locked(const std::string& who);
+  /// Copies the lease into the snapshot. Caller holds mutex_ (order: mutex_, then snapshot_mutex_).
+  void publish_locked();
 
   std::chrono::milliseconds timeout_;
   LeaseClock clock_;
@@ -62,6 +68,11 @@ class LeaseManager {
   std::string id_;  ///< empty: nobody holds it
   std::string holder_;
   std::chrono::steady_clock::time_point expires_{};
+
+  mutable std::mutex snapshot_mutex_;  ///< guards the three snap_ members only
+  bool snap_held_ = false;
+  std::string snap_holder_;
+  std::chrono::steady_clock::time_point snap_expires_{};
 };
 
 }  // namespace spg::access
