@@ -91,7 +91,25 @@ std::string curve_json(const dds_sequence_spg_dds_CurvePoint& seq) {
 
 }  // namespace
 
-std::string format_state(const spg_dds_GripperState& s, bool json) {
+namespace {
+
+/// " lease=HOLDER for 8.2 s", " lease=none", " lease=expired"; "" when leases are disabled.
+std::string lease_text(const spg_dds_GripperState2& s) {
+  if (!s.lease_enabled) {
+    return "";
+  }
+  if (!s.lease_held) {
+    return s.lease_expired ? " lease=expired" : " lease=none";
+  }
+  char buf[320];
+  std::snprintf(buf, sizeof buf, " lease=%s for %.1f s", s.lease_holder,
+                static_cast<double>(s.lease_expire_time_ns - s.timestamp_ns) / 1e9);
+  return buf;
+}
+
+}  // namespace
+
+std::string format_state(const spg_dds_GripperState2& s, bool json) {
   if (json) {
     return JsonObject()
         .str("topic", "state")
@@ -110,6 +128,11 @@ std::string format_state(const spg_dds_GripperState& s, bool json) {
         .num("estimated_force_n", s.estimated_force_n)
         .integer("fault_code", s.fault_code)
         .str("fault_text", s.fault_text)
+        .boolean("lease_enabled", s.lease_enabled)
+        .boolean("lease_held", s.lease_held)
+        .str("lease_holder", s.lease_holder)
+        .integer("lease_expire_time_ns", s.lease_expire_time_ns)
+        .boolean("lease_expired", s.lease_expired)
         .done();
   }
   char buf[512];
@@ -122,7 +145,7 @@ std::string format_state(const spg_dds_GripperState& s, bool json) {
       s.measured_pressure_kpa, s.left_deflection_valid ? "" : "(invalid)", s.left_deflection_mm,
       s.right_deflection_valid ? "" : "(invalid)", s.right_deflection_mm, s.estimated_force_n,
       s.fault_code, s.fault_text[0] != '\0' ? " " : "", s.fault_text);
-  return buf;
+  return buf + lease_text(s);
 }
 
 std::string format_event(const spg_dds_OperationEvent& e, bool json) {

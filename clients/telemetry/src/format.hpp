@@ -7,7 +7,8 @@
 
 namespace spg::telemetry_cli {
 
-std::string format_state(const spg_dds_GripperState& s, bool json);
+/// The state topic is read in its v2 form (spg_gripper_state_v2: GripperState2, with the lease).
+std::string format_state(const spg_dds_GripperState2& s, bool json);
 std::string format_event(const spg_dds_OperationEvent& e, bool json);
 std::string format_profile(const spg_dds_StiffnessProfile& p, bool json);
 

@@ -14,7 +14,8 @@ int run(int argc, char** argv) {
   CLI::App app{"Subscribe to spgd's DDS telemetry and print it (human lines or JSON lines)"};
   std::vector<std::string> topics;
   app.add_option("--topic,-t", topics,
-                 "Topics: state, event, profile (repeat or comma-separate; default: state)")
+                 "Topics: state (spg_gripper_state_v2: the state with the lease), event, profile "
+                 "(repeat or comma-separate; default: state)")
       ->delimiter(',')
       ->check(CLI::IsMember({"state", "event", "profile"}));
   app.add_option("--gripper-id,-g", o.gripper_id, "Only samples of this gripper id (the key)");

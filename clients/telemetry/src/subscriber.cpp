@@ -63,8 +63,9 @@ class SignalTrigger {
 };
 
 bool make_reader(dds_entity_t pp, Stream* s, std::string* error) {
-  const dds_topic_descriptor_t* desc = &spg_dds_GripperState_desc;
-  const char* name = spg::dds::kStateTopic;
+  // "state": the v2 topic, the same samples as spg_gripper_state with the lease.
+  const dds_topic_descriptor_t* desc = &spg_dds_GripperState2_desc;
+  const char* name = spg::dds::kStateV2Topic;
   if (s->name == "event") {
     desc = &spg_dds_OperationEvent_desc;
     name = spg::dds::kEventTopic;
@@ -115,7 +116,7 @@ uint64_t drain(Stream* s, const Options& o) {
     double lat = 0.0;
     std::string line;
     if (s->name == "state") {
-      const auto* m = static_cast<const spg_dds_GripperState*>(samples[i]);
+      const auto* m = static_cast<const spg_dds_GripperState2*>(samples[i]);
       gid = m->gripper_id;
       seq = m->sequence_number;
       lat = latency_ns(m->timestamp_ns, m->clock, infos[i].source_timestamp);

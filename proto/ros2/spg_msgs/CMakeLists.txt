@@ -10,6 +10,7 @@ find_package(rosidl_default_generators REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/GripperState.msg"
+  "msg/GripperState2.msg"
   "msg/ProfileStep.msg"
   "msg/CurvePoint.msg"
   "msg/StiffnessProfile.msg"

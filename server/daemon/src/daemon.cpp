@@ -144,6 +144,11 @@ Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<
   check(d.driver->activate(), "activate");
   spdlog::info("driver {} active: {}", d.driver->kind(), d.driver->capabilities().description);
 
+  // Before telemetry: its state source reads the lease.
+  if (cfg.leases.enabled)
+    d.leases = std::make_unique<access::LeaseManager>(
+        std::chrono::milliseconds(static_cast<std::int64_t>(cfg.leases.timeout_s * 1000.0)),
+        std::move(hooks.lease_clock));
   if (cfg.telemetry.enabled) {
     telemetry::TelemetryConfig tc;
     tc.enabled = true;
@@ -159,7 +164,7 @@ Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<
     std::string error;
     // The state source reads the controller, which exists before start() below.
     d.publisher = telemetry::Publisher::create(
-        tc, [this] { return state_sample(*impl_->controller); }, &error);
+        tc, [this] { return state_sample(*impl_->controller, impl_->leases.get()); }, &error);
     if (d.publisher) {
       d.sink = std::make_unique<TelemetrySink>(*d.publisher);
       const telemetry::Stats st = d.publisher->stats();
@@ -183,10 +188,6 @@ Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<
       std::make_unique<DriverSupervisor>([this] { return impl_->controller->recover_driver(); });
   if (d.publisher) d.publisher->start();
 
-  if (cfg.leases.enabled)
-    d.leases = std::make_unique<access::LeaseManager>(
-        std::chrono::milliseconds(static_cast<std::int64_t>(cfg.leases.timeout_s * 1000.0)),
-        std::move(hooks.lease_clock));
   d.access = std::make_unique<api::AccessControl>(std::move(access), d.leases.get());
   d.service = std::make_unique<api::GripperService>(*d.controller, *d.access);
   grpc::EnableDefaultHealthCheckService(true);

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+
 namespace spg::server {
 
 void TelemetrySink::operation(domain::OpEvent kind, const std::string& operation_id,
@@ -51,9 +53,32 @@ void TelemetrySink::profile(const StiffnessProfile& profile, const std::string& 
   }
 }
 
-telemetry::StateSample state_sample(const domain::Controller& controller) noexcept {
+namespace {
+
+telemetry::LeaseSample lease_sample(const access::LeaseManager* leases) {
+  telemetry::LeaseSample l;
+  l.enabled = leases != nullptr;
+  if (leases == nullptr) return l;
+  const access::LeaseStatus st = leases->snapshot();
+  l.expired = st.held && st.expired;
+  l.held = st.held && !st.expired;
+  if (l.held) {
+    l.holder = st.holder;
+    // As GetState's expire_time: the system clock now plus what remains.
+    const auto at = std::chrono::system_clock::now() + st.remaining;
+    l.expire_time_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(at.time_since_epoch()).count();
+  }
+  return l;
+}
+
+}  // namespace
+
+telemetry::StateSample state_sample(const domain::Controller& controller,
+                                    const access::LeaseManager* leases) noexcept {
   telemetry::StateSample s;
   try {
+    s.lease = lease_sample(leases);
     const domain::GripperStatus st = controller.brief_state();
     switch (st.kind) {
       case domain::StateKind::kBusy:

@@ -2,6 +2,7 @@
 // Adapter from the domain's EventSink seam to the DDS telemetry publisher.
 #include <memory>
 
+#include "spg/access/lease.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/telemetry/telemetry.hpp"
 
@@ -21,7 +22,10 @@ class TelemetrySink final : public domain::EventSink {
   telemetry::Publisher& pub_;
 };
 
-/// The state sample the publisher polls, from the controller's state.
-telemetry::StateSample state_sample(const domain::Controller& controller) noexcept;
+/// The state sample the publisher polls, from the controller's state and the lease (null:
+/// leases disabled). The lease is read through LeaseManager::snapshot(), which takes none of the
+/// locks of the RPC path.
+telemetry::StateSample state_sample(const domain::Controller& controller,
+                                    const access::LeaseManager* leases) noexcept;
 
 }  // namespace spg::server

@@ -72,6 +72,18 @@ void to_dds(const StateSample& in, const std::string& gripper_id, uint64_t seque
   copy_bounded(out->fault_text, in.fault_text);
 }
 
+void to_dds(const spg_dds_GripperState& state, const LeaseSample& lease,
+            spg_dds_GripperState2* out) noexcept {
+  copy_state_fields(*out, state);
+  out->timestamp_ns = state.timestamp_ns;
+  out->state = state.state;
+  out->lease_enabled = lease.enabled;
+  out->lease_held = lease.enabled && lease.held;
+  copy_bounded(out->lease_holder, out->lease_held ? lease.holder : std::string());
+  out->lease_expire_time_ns = out->lease_held ? lease.expire_time_ns : 0;
+  out->lease_expired = lease.enabled && lease.expired;
+}
+
 void to_dds(const OperationEvent& in, const std::string& gripper_id, uint64_t sequence,
             spg_dds_OperationEvent* out) noexcept {
   copy_bounded(out->gripper_id, gripper_id);

@@ -1,6 +1,7 @@
 #pragma once
 // Plain C++ telemetry values -> the IDL's generated C structs (proto/dds/telemetry.idl).
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,28 @@ void copy_step_numbers(Dst& d, const Src& s) {
   d.accepted = s.accepted;
 }
 
+/// The fields GripperState and GripperState2 share (and their ROS 2 twins but the stamp), by
+/// name; strings of the same bound on both sides.
+template <class Dst, class Src>
+void copy_state_fields(Dst& d, const Src& s) {
+  static_assert(sizeof d.gripper_id == sizeof s.gripper_id && sizeof d.clock == sizeof s.clock &&
+                sizeof d.operation_id == sizeof s.operation_id &&
+                sizeof d.fault_text == sizeof s.fault_text);
+  std::memcpy(d.gripper_id, s.gripper_id, sizeof d.gripper_id);
+  std::memcpy(d.clock, s.clock, sizeof d.clock);
+  d.sequence_number = s.sequence_number;
+  std::memcpy(d.operation_id, s.operation_id, sizeof d.operation_id);
+  d.commanded_pressure_kpa = s.commanded_pressure_kpa;
+  d.measured_pressure_kpa = s.measured_pressure_kpa;
+  d.left_deflection_mm = s.left_deflection_mm;
+  d.left_deflection_valid = s.left_deflection_valid;
+  d.right_deflection_mm = s.right_deflection_mm;
+  d.right_deflection_valid = s.right_deflection_valid;
+  d.estimated_force_n = s.estimated_force_n;
+  d.fault_code = s.fault_code;
+  std::memcpy(d.fault_text, s.fault_text, sizeof d.fault_text);
+}
+
 /// Copies at most N-1 bytes and terminates (bounded IDL strings are char[N]).
 template <size_t N>
 void copy_bounded(char (&dst)[N], const std::string& src) noexcept {
@@ -43,6 +66,9 @@ int64_t realtime_ns() noexcept;
 
 void to_dds(const StateSample& in, const std::string& gripper_id, uint64_t sequence,
             spg_dds_GripperState* out) noexcept;
+/// GripperState2: the fields of `state` (unchanged) and the lease.
+void to_dds(const spg_dds_GripperState& state, const LeaseSample& lease,
+            spg_dds_GripperState2* out) noexcept;
 void to_dds(const OperationEvent& in, const std::string& gripper_id, uint64_t sequence,
             spg_dds_OperationEvent* out) noexcept;
 

@@ -15,6 +15,12 @@ static_assert(spg_dds_STATE_IDLE == spg_msgs_msg_dds__GripperState_Constants_STA
               spg_dds_STATE_HOLDING == spg_msgs_msg_dds__GripperState_Constants_STATE_HOLDING &&
               spg_dds_STATE_VENTING == spg_msgs_msg_dds__GripperState_Constants_STATE_VENTING &&
               spg_dds_STATE_FAULT == spg_msgs_msg_dds__GripperState_Constants_STATE_FAULT);
+static_assert(spg_dds_STATE_IDLE == spg_msgs_msg_dds__GripperState2_Constants_STATE_IDLE &&
+              spg_dds_STATE_SENSING == spg_msgs_msg_dds__GripperState2_Constants_STATE_SENSING &&
+              spg_dds_STATE_GRASPING == spg_msgs_msg_dds__GripperState2_Constants_STATE_GRASPING &&
+              spg_dds_STATE_HOLDING == spg_msgs_msg_dds__GripperState2_Constants_STATE_HOLDING &&
+              spg_dds_STATE_VENTING == spg_msgs_msg_dds__GripperState2_Constants_STATE_VENTING &&
+              spg_dds_STATE_FAULT == spg_msgs_msg_dds__GripperState2_Constants_STATE_FAULT);
 static_assert(spg_dds_EVENT_STARTED == spg_msgs_msg_dds__OperationEvent_Constants_EVENT_STARTED &&
               spg_dds_EVENT_PROGRESS == spg_msgs_msg_dds__OperationEvent_Constants_EVENT_PROGRESS &&
               spg_dds_EVENT_COMPLETED ==
@@ -48,20 +54,19 @@ builtin_interfaces_msg_dds__Time_ to_ros_time(int64_t ns) noexcept {
 
 void to_ros(const spg_dds_GripperState& in, spg_msgs_msg_dds__GripperState_* out) noexcept {
   out->stamp = to_ros_time(in.timestamp_ns);
-  copy_str(out->gripper_id, in.gripper_id);
-  copy_str(out->clock, in.clock);
-  out->sequence_number = in.sequence_number;
+  copy_state_fields(*out, in);
   out->state = static_cast<uint8_t>(in.state);
-  copy_str(out->operation_id, in.operation_id);
-  out->commanded_pressure_kpa = in.commanded_pressure_kpa;
-  out->measured_pressure_kpa = in.measured_pressure_kpa;
-  out->left_deflection_mm = in.left_deflection_mm;
-  out->left_deflection_valid = in.left_deflection_valid;
-  out->right_deflection_mm = in.right_deflection_mm;
-  out->right_deflection_valid = in.right_deflection_valid;
-  out->estimated_force_n = in.estimated_force_n;
-  out->fault_code = in.fault_code;
-  copy_str(out->fault_text, in.fault_text);
+}
+
+void to_ros(const spg_dds_GripperState2& in, spg_msgs_msg_dds__GripperState2_* out) noexcept {
+  out->stamp = to_ros_time(in.timestamp_ns);
+  copy_state_fields(*out, in);
+  out->state = static_cast<uint8_t>(in.state);
+  out->lease_enabled = in.lease_enabled;
+  out->lease_held = in.lease_held;
+  copy_str(out->lease_holder, in.lease_holder);
+  out->lease_expire_time = to_ros_time(in.lease_expire_time_ns);
+  out->lease_expired = in.lease_expired;
 }
 
 void to_ros(const spg_dds_OperationEvent& in, spg_msgs_msg_dds__OperationEvent_* out) noexcept {

@@ -9,6 +9,7 @@
 namespace spg::telemetry {
 
 void to_ros(const spg_dds_GripperState& in, spg_msgs_msg_dds__GripperState_* out) noexcept;
+void to_ros(const spg_dds_GripperState2& in, spg_msgs_msg_dds__GripperState2_* out) noexcept;
 void to_ros(const spg_dds_OperationEvent& in, spg_msgs_msg_dds__OperationEvent_* out) noexcept;
 
 /// The ROS profile's sequences point into these, which must outlive the converted sample.

@@ -1,5 +1,6 @@
-// The DDS publisher of spgd: three writers on one participant (six with the ROS 2-shaped topics)
-// and the state thread.
+// The DDS publisher of spgd: four writers on one participant (eight with the ROS 2-shaped topics)
+// and the state thread. Each state sample goes out twice: GripperState and GripperState2 (the
+// same sample with the lease, issue 12), with the same sequence number.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -25,7 +26,9 @@ using dds::kProfileTopic;
 using dds::kRosEventTopic;
 using dds::kRosProfileTopic;
 using dds::kRosStateTopic;
+using dds::kRosStateV2Topic;
 using dds::kStateTopic;
+using dds::kStateV2Topic;
 using dds::open_participant;
 using dds::state_qos;
 
@@ -35,9 +38,11 @@ struct Publisher::Impl {
   DdsParticipant dds;  // deleted last (declared first)
   DdsEntity state_topic, event_topic, profile_topic;
   DdsEntity state_writer, event_writer, profile_writer;
+  DdsEntity state_v2_topic, state_v2_writer;
   // telemetry.ros2: the same samples on rt/spg/... in the ROS 2 message types (invalid otherwise).
   DdsEntity ros_state_topic, ros_event_topic, ros_profile_topic;
   DdsEntity ros_state_writer, ros_event_writer, ros_profile_writer;
+  DdsEntity ros_state_v2_topic, ros_state_v2_writer;
 
   std::mutex thread_mutex;  // guards stop_requested and thread start/stop
   std::condition_variable wake;
@@ -117,12 +122,24 @@ void Publisher::Impl::publish_state_once() {
   if (rc < 0) {
     fail(dds_error("state write", rc));
   }
+  spg_dds_GripperState2 out2{};
+  to_dds(out, sample.lease, &out2);
+  const dds_return_t rc2 = dds_write(state_v2_writer.get(), &out2);
+  if (rc2 < 0) {
+    fail(dds_error("state v2 write", rc2));
+  }
   if (ros_state_writer.valid()) {
     spg_msgs_msg_dds__GripperState_ ros{};
     to_ros(out, &ros);
     const dds_return_t rrc = dds_write(ros_state_writer.get(), &ros);
     if (rrc < 0) {
       fail(dds_error("ROS 2 state write", rrc));
+    }
+    spg_msgs_msg_dds__GripperState2_ ros2{};
+    to_ros(out2, &ros2);
+    const dds_return_t rrc2 = dds_write(ros_state_v2_writer.get(), &ros2);
+    if (rrc2 < 0) {
+      fail(dds_error("ROS 2 state v2 write", rrc2));
     }
   }
 }
@@ -192,6 +209,8 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
     const auto depth = static_cast<int32_t>(config.event_history);
     if (!make_writer(pp, &spg_dds_GripperState_desc, kStateTopic, state_qos(1), &impl->state_topic,
                      &impl->state_writer, &err) ||
+        !make_writer(pp, &spg_dds_GripperState2_desc, kStateV2Topic, state_qos(1),
+                     &impl->state_v2_topic, &impl->state_v2_writer, &err) ||
         !make_writer(pp, &spg_dds_OperationEvent_desc, kEventTopic, durable_qos(depth),
                      &impl->event_topic, &impl->event_writer, &err) ||
         !make_writer(pp, &spg_dds_StiffnessProfile_desc, kProfileTopic, durable_qos(1),
@@ -201,6 +220,8 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
     if (config.ros2 &&
         (!make_writer(pp, &spg_msgs_msg_dds__GripperState__desc, kRosStateTopic, state_qos(1),
                       &impl->ros_state_topic, &impl->ros_state_writer, &err) ||
+         !make_writer(pp, &spg_msgs_msg_dds__GripperState2__desc, kRosStateV2Topic, state_qos(1),
+                      &impl->ros_state_v2_topic, &impl->ros_state_v2_writer, &err) ||
          !make_writer(pp, &spg_msgs_msg_dds__OperationEvent__desc, kRosEventTopic,
                       durable_qos(depth), &impl->ros_event_topic, &impl->ros_event_writer, &err) ||
          !make_writer(pp, &spg_msgs_msg_dds__StiffnessProfile__desc, kRosProfileTopic,
@@ -338,9 +359,11 @@ Stats Publisher::stats() const {
   s.state_source_errors = impl_->source_errors.load();
   s.missed_periods = impl_->missed.load();
   s.state_subscribers = matched(impl_->state_writer);
+  s.state_v2_subscribers = matched(impl_->state_v2_writer);
   s.event_subscribers = matched(impl_->event_writer);
   s.profile_subscribers = matched(impl_->profile_writer);
   s.ros2_state_subscribers = matched(impl_->ros_state_writer);
+  s.ros2_state_v2_subscribers = matched(impl_->ros_state_v2_writer);
   s.ros2_event_subscribers = matched(impl_->ros_event_writer);
   s.ros2_profile_subscribers = matched(impl_->ros_profile_writer);
   s.secure = impl_->dds.participant.valid() && !impl_->config.security.identity_ca.empty();

@@ -12,10 +12,13 @@
 namespace spg::dds {
 
 inline constexpr const char* kStateTopic = "spg_gripper_state";
+/// GripperState2 (the state with the control lease), same QoS, beside kStateTopic (issue 12).
+inline constexpr const char* kStateV2Topic = "spg_gripper_state_v2";
 inline constexpr const char* kProfileTopic = "spg_stiffness_profile";
 inline constexpr const char* kEventTopic = "spg_operation_event";
 // ROS 2-shaped topics (telemetry.ros2): "rt/" + the ROS topic name, types of proto/dds/ros2.idl.
 inline constexpr const char* kRosStateTopic = "rt/spg/gripper_state";
+inline constexpr const char* kRosStateV2Topic = "rt/spg/gripper_state_v2";
 inline constexpr const char* kRosProfileTopic = "rt/spg/stiffness_profile";
 inline constexpr const char* kRosEventTopic = "rt/spg/operation_event";
 inline constexpr uint32_t kMaxDomainId = 232;  ///< Cyclone's port mapping limit

@@ -1,5 +1,6 @@
 #pragma once
-// DDS telemetry of spgd (issue 6): gripper state at a fixed rate, stiffness profiles and operation
+// DDS telemetry of spgd (issue 6): gripper state at a fixed rate (also with the control lease on
+// the v2 state topics, issue 12), stiffness profiles and operation
 // events on Eclipse Cyclone DDS, keyed by gripper id (types: proto/dds/telemetry.idl), and
 // optionally the same samples as ROS 2 messages (proto/dds/ros2.idl, docs/ros2.md).
 // No DDS type appears here; nothing in this API throws. Failures are return values and Stats.
@@ -16,6 +17,15 @@ namespace spg::telemetry {
 
 /// What the gripper is doing (IDL GripperStateKind).
 enum class GripperStateKind { kIdle, kSensing, kGrasping, kHolding, kVenting, kFault };
+
+/// The control lease as GetState reports it (IDL GripperState2's lease_* fields).
+struct LeaseSample {
+  bool enabled = false;        ///< leases are configured
+  bool held = false;           ///< a live lease exists
+  std::string holder;          ///< its identity; empty when none is live
+  int64_t expire_time_ns = 0;  ///< CLOCK_REALTIME when it expires unless retained; 0: none
+  bool expired = false;        ///< the last lease was not retained in time
+};
 
 /// One state sample, as the daemon's state source returns it.
 struct StateSample {
@@ -35,6 +45,7 @@ struct StateSample {
   double estimated_force_n = std::numeric_limits<double>::quiet_NaN();
   int32_t fault_code = 0;  ///< 0: no fault
   std::string fault_text;
+  LeaseSample lease;  ///< published on the v2 state topics only (spg_gripper_state_v2)
 };
 
 /// Lifecycle of an operation (IDL OperationEventKind).
@@ -73,8 +84,9 @@ struct TelemetryConfig {
   double state_rate_hz = 100;          ///< state publishing rate, (0, 10000]
   std::string gripper_id;              ///< the key of every sample; non-empty, <= 64 chars
   size_t event_history = 32;           ///< events kept for late joiners (transient local)
-  /// Also publish the ROS 2-shaped topics (rt/spg/gripper_state, rt/spg/operation_event,
-  /// rt/spg/stiffness_profile; types spg_msgs::msg::dds_::*_ of proto/dds/ros2.idl, keyless).
+  /// Also publish the ROS 2-shaped topics (rt/spg/gripper_state, rt/spg/gripper_state_v2,
+  /// rt/spg/operation_event, rt/spg/stiffness_profile; types spg_msgs::msg::dds_::*_ of
+  /// proto/dds/ros2.idl, keyless).
   bool ros2 = false;
   SecurityFiles security;  ///< any path set: a secure participant (all six required)
   /// Called on the state thread when a foreign writer of our key is first seen and when the
@@ -93,9 +105,11 @@ struct Stats {
   uint64_t state_source_errors = 0;  ///< state source threw; that period was skipped
   uint64_t missed_periods = 0;       ///< periods skipped because the thread ran late
   uint32_t state_subscribers = 0;
+  uint32_t state_v2_subscribers = 0;  ///< spg_gripper_state_v2 (GripperState2, with the lease)
   uint32_t event_subscribers = 0;
   uint32_t profile_subscribers = 0;
   uint32_t ros2_state_subscribers = 0;  ///< the ROS 2-shaped topics' (0 unless config.ros2)
+  uint32_t ros2_state_v2_subscribers = 0;
   uint32_t ros2_event_subscribers = 0;
   uint32_t ros2_profile_subscribers = 0;
   std::string last_error;            ///< empty if none
