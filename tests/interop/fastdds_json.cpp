@@ -162,10 +162,21 @@ auto stamp_ns(const M& m) -> decltype(m.stamp(), int64_t()) {
   return static_cast<int64_t>(m.stamp().sec()) * 1000000000LL + m.stamp().nanosec();
 }
 
+// The lease's expiry: ns in the native type, a builtin_interfaces Time in the ROS one.
 template <class M>
-std::string state_json(const M& s) {
+auto lease_expire_ns(const M& m) -> decltype(m.lease_expire_time_ns(), int64_t()) {
+  return m.lease_expire_time_ns();
+}
+template <class M>
+auto lease_expire_ns(const M& m) -> decltype(m.lease_expire_time().sec(), int64_t()) {
+  return static_cast<int64_t>(m.lease_expire_time().sec()) * 1000000000LL +
+         m.lease_expire_time().nanosec();
+}
+
+template <class M>
+Obj state_obj(const M& s, const char* topic) {
   return Obj()
-      .str("topic", "state")
+      .str("topic", topic)
       .str("gripper_id", s.gripper_id())
       .i64("timestamp_ns", stamp_ns(s))
       .str("clock", s.clock())
@@ -180,7 +191,22 @@ std::string state_json(const M& s) {
       .boolean("right_deflection_valid", s.right_deflection_valid())
       .num("estimated_force_n", s.estimated_force_n())
       .i64("fault_code", s.fault_code())
-      .str("fault_text", s.fault_text())
+      .str("fault_text", s.fault_text());
+}
+
+/// GripperState (v1) as "state_v1"; GripperState2 as "state" with the lease, as spg-telemetry.
+template <class M>
+std::string state_json(const M& s) {
+  return state_obj(s, "state_v1").done();
+}
+template <class M>
+std::string state2_json(const M& s) {
+  return state_obj(s, "state")
+      .boolean("lease_enabled", s.lease_enabled())
+      .boolean("lease_held", s.lease_held())
+      .str("lease_holder", s.lease_holder())
+      .i64("lease_expire_time_ns", lease_expire_ns(s))
+      .boolean("lease_expired", s.lease_expired())
       .done();
 }
 
@@ -258,9 +284,11 @@ std::string profile_json(const M& p) {
 }  // namespace
 
 std::string to_json(const spg::dds::GripperState& s) { return state_json(s); }
+std::string to_json(const spg::dds::GripperState2& s) { return state2_json(s); }
 std::string to_json(const spg::dds::OperationEvent& e) { return event_json(e); }
 std::string to_json(const spg::dds::StiffnessProfile& p) { return profile_json(p); }
 std::string to_json(const spg_msgs::msg::dds_::GripperState_& s) { return state_json(s); }
+std::string to_json(const spg_msgs::msg::dds_::GripperState2_& s) { return state2_json(s); }
 std::string to_json(const spg_msgs::msg::dds_::OperationEvent_& e) { return event_json(e); }
 std::string to_json(const spg_msgs::msg::dds_::StiffnessProfile_& p) { return profile_json(p); }
 

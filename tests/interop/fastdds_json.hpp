@@ -11,10 +11,13 @@
 
 namespace spg::interop {
 
+/// GripperState prints as topic "state_v1"; GripperState2 as "state" (spg-telemetry's state line).
 std::string to_json(const spg::dds::GripperState& s);
+std::string to_json(const spg::dds::GripperState2& s);
 std::string to_json(const spg::dds::OperationEvent& e);
 std::string to_json(const spg::dds::StiffnessProfile& p);
 std::string to_json(const spg_msgs::msg::dds_::GripperState_& s);
+std::string to_json(const spg_msgs::msg::dds_::GripperState2_& s);
 std::string to_json(const spg_msgs::msg::dds_::OperationEvent_& e);
 std::string to_json(const spg_msgs::msg::dds_::StiffnessProfile_& p);
 

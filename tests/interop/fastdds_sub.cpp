@@ -2,7 +2,9 @@
 // fastddsgen from proto/dds/*.idl) of spgd's telemetry, for the cross-vendor tests (issue 13).
 // Loopback only: one UDPv4 transport whitelisted to 127.0.0.1, builtin transports (shared memory,
 // default UDP) off, unicast initial peers on 127.0.0.1. Prints one JSON line per sample in
-// spg-telemetry --json's form and {"topic":"matched",...} when a reader matches a writer.
+// spg-telemetry --json's form and {"topic":"matched",...} when a reader matches a writer. The
+// state is read on both state topics: v2 (GripperState2, with the lease) as "state", as
+// spg-telemetry prints it, and the original GripperState as "state_v1".
 //   --ros2: the ROS 2-shaped topics (rt/spg/..., spg_msgs::msg::dds_::*_) with ROS 2 QoS: state as
 //   the sensor-data profile, events and profiles reliable + transient local.
 //   --ros2-default-events: only a reader of the ROS 2 events with ROS 2's default QoS (reliable,
@@ -149,8 +151,10 @@ bool add_readers(Subscription* s, Mode mode) {
   const DataReaderQos profiles = reader_qos(true, true, 16);
   if (!ros2) {
     using namespace spg::dds;
-    return s->add<GripperState, GripperStatePubSubType>("spg_gripper_state", "state", state,
+    return s->add<GripperState, GripperStatePubSubType>("spg_gripper_state", "state_v1", state,
                                                         nullptr) &&
+           s->add<GripperState2, GripperState2PubSubType>("spg_gripper_state_v2", "state", state,
+                                                          nullptr) &&
            s->add<OperationEvent, OperationEventPubSubType>("spg_operation_event", "event", events,
                                                             nullptr) &&
            s->add<StiffnessProfile, StiffnessProfilePubSubType>("spg_stiffness_profile", "profile",
@@ -161,8 +165,10 @@ bool add_readers(Subscription* s, Mode mode) {
     return s->add<OperationEvent_, OperationEvent_PubSubType>(
         "rt/spg/operation_event", "event_volatile", reader_qos(true, false, 10), "event_volatile");
   }
-  return s->add<GripperState_, GripperState_PubSubType>("rt/spg/gripper_state", "state", state,
+  return s->add<GripperState_, GripperState_PubSubType>("rt/spg/gripper_state", "state_v1", state,
                                                         nullptr) &&
+         s->add<GripperState2_, GripperState2_PubSubType>("rt/spg/gripper_state_v2", "state", state,
+                                                          nullptr) &&
          s->add<OperationEvent_, OperationEvent_PubSubType>("rt/spg/operation_event", "event",
                                                             events, nullptr) &&
          s->add<StiffnessProfile_, StiffnessProfile_PubSubType>("rt/spg/stiffness_profile",

@@ -3,7 +3,9 @@
 // events and profile from the writers' history, then the second sweep live, and the state
 // stream. Every sample it prints must equal, character for character, the line Cyclone's
 // spg-telemetry printed for the same sample (same gripper, topic and sequence number): all fields,
-// NaN and strings included. The ROS 2 case does the same on the ROS 2-shaped topics.
+// NaN and strings included. The ROS 2 case does the same on the ROS 2-shaped topics. The state is
+// compared on the v2 topic (with the lease, issue 12); the v1 topic's samples must be the same
+// minus the lease fields.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,36 +15,16 @@
 #include <map>
 #include <set>
 
-#include "process.hpp"
+#include "lines.hpp"
 
 namespace spg::interop {
 namespace {
 
-std::string json_str(const std::string& line, const std::string& key) {
-  const std::string k = "\"" + key + "\":\"";
-  const size_t at = line.find(k);
-  if (at == std::string::npos) return {};
-  return line.substr(at + k.size(), line.find('"', at + k.size()) - at - k.size());
-}
-
-long long json_int(const std::string& line, const std::string& key) {
-  const std::string k = "\"" + key + "\":";
-  const size_t at = line.find(k);
-  return at == std::string::npos ? -1 : std::atoll(line.c_str() + at + k.size());
-}
-
-/// One subscriber's lines of gripper `id` on `topic`, in arrival order.
-std::vector<std::string> lines_of(const std::string& path, const std::string& topic,
-                                  const std::string& id) {
-  std::vector<std::string> out;
-  for (const auto& l : read_lines(path))
-    if (json_str(l, "topic") == topic && json_str(l, "gripper_id") == id) out.push_back(l);
-  return out;
-}
-
-std::string scratch_dir() {
-  std::string templ = std::string(SPG_INTEROP_SCRATCH) + "/fastdds-XXXXXX";
-  return mkdtemp(templ.data()) != nullptr ? templ : std::string();
+/// A v2 state line ("state", with the lease) as the v1 line of the same sample would print.
+std::string as_v1(std::string line) {
+  line.replace(0, line.find(','), "{\"topic\":\"state_v1\"");
+  const size_t lease = line.find(",\"lease_enabled\":");
+  return lease == std::string::npos ? line : line.substr(0, lease) + "}";
 }
 
 struct Sub {
@@ -189,11 +171,22 @@ void run_scenario(bool ros2) {
     EXPECT_GE(common, 100u) << s.name;
     EXPECT_EQ(equal, common) << s.name << ": state samples equal to Cyclone's";
     EXPECT_GT(sensing, 0u) << s.name << ": the live sweep's sensing states";
+    // The original state topic (GripperState, kept beside v2): the same samples, fields, order.
+    size_t v1_common = 0, v1_equal = 0;
+    for (const auto& l : lines_of(s.out, "state_v1", id)) {
+      const auto it = ref_states.find(json_int(l, "sequence_number"));
+      if (it == ref_states.end()) continue;
+      ++v1_common;
+      v1_equal += as_v1(it->second) == l ? 1 : 0;
+    }
+    EXPECT_GE(v1_common, 100u) << s.name << ": state samples on the v1 topic";
+    EXPECT_EQ(v1_equal, v1_common) << s.name << ": v1 samples equal to the v2 ones minus the lease";
+    for (const auto& l : st) EXPECT_EQ(json_bool(l, "lease_enabled"), 0) << l;
     std::printf(
-        "%s: %zu state (%zu also at Cyclone, %zu equal, %zu sensing), %zu events, "
-        "%zu profiles; Cyclone: %zu state, %zu events, %zu profiles\n",
-        s.name.c_str(), st.size(), common, equal, sensing, ev.size(), pr.size(), ref_states.size(),
-        events.size(), profiles.size());
+        "%s: %zu state (%zu also at Cyclone, %zu equal, %zu sensing; v1 %zu equal of %zu), "
+        "%zu events, %zu profiles; Cyclone: %zu state, %zu events, %zu profiles\n",
+        s.name.c_str(), st.size(), common, equal, sensing, v1_equal, v1_common, ev.size(),
+        pr.size(), ref_states.size(), events.size(), profiles.size());
   }
   if (ros2) {
     // ROS 2's default QoS (reliable, volatile) matches the events: it gets every event published
