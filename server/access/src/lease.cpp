@@ -135,17 +135,21 @@ LeaseStatus LeaseManager::status() const {
 
 LeaseStatus LeaseManager::snapshot() const {
   LeaseStatus s;
-  std::chrono::steady_clock::time_point expires;
+  std::chrono::steady_clock::time_point expires{};
   {
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
-    if (!snap_held_) return s;
+    if (!snap_held_) {
+      return s;
+    }
     s.holder = snap_holder_;
     expires = snap_expires_;
   }
   const auto t = now();
   s.held = true;
   s.expired = t >= expires;
-  if (!s.expired) s.remaining = duration_cast<milliseconds>(expires - t);
+  if (!s.expired) {
+    s.remaining = duration_cast<milliseconds>(expires - t);
+  }
   return s;
 }
 

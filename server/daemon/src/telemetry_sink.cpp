@@ -58,7 +58,9 @@ namespace {
 telemetry::LeaseSample lease_sample(const access::LeaseManager* leases) {
   telemetry::LeaseSample l;
   l.enabled = leases != nullptr;
-  if (leases == nullptr) return l;
+  if (leases == nullptr) {
+    return l;
+  }
   const access::LeaseStatus st = leases->snapshot();
   l.expired = st.held && st.expired;
   l.held = st.held && !st.expired;
