@@ -8,9 +8,12 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "lines.hpp"
 
@@ -39,7 +42,8 @@ long long rfc3339_ns(const std::string& s) {
   long long ns = static_cast<long long>(timegm(&t)) * kSecond;
   if (s[static_cast<size_t>(consumed)] == '.') {
     long long scale = kSecond / 10;
-    for (size_t i = static_cast<size_t>(consumed) + 1; i < s.size() && isdigit(s[i]); ++i) {
+    for (size_t i = static_cast<size_t>(consumed) + 1;
+         i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) != 0; ++i) {
       ns += (s[i] - '0') * scale;
       scale /= 10;
     }
@@ -181,9 +185,11 @@ TEST_F(LeaseOnDds, HolderAndExpiryFollowTheGrpcCalls) {
                 a.holder.c_str(), static_cast<double>(exp - a.expire_ns) / 1e6);
   }
 
-  // RetainLease: the later expiry it returned.
+  // RetainLease: the later expiry it returned (1.5 s later, so that the two expiries are told
+  // apart by more than the tolerance).
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   const GrpcLease r = lease_call({"retain", a.id}, "retain");
-  ASSERT_GT(r.expire_ns, a.expire_ns);
+  ASSERT_GT(r.expire_ns, a.expire_ns + kSecond);
   for (const auto& [name, l] : phase("with the retained expiry", [&](const std::string& l) {
          return held_by(a.holder)(l) &&
                 std::llabs(json_int(l, "lease_expire_time_ns") - r.expire_ns) < kSecond / 2;
@@ -202,6 +208,9 @@ TEST_F(LeaseOnDds, HolderAndExpiryFollowTheGrpcCalls) {
   const auto expired = phase("expired", [&](const std::string& l) {
     return free_lease(l) && json_bool(l, "lease_expired") == 1;
   });
+  // Samples stamped a second after the expiry, so that "after it" has some.
+  phase("stamped 1 s after the expiry",
+        [&](const std::string& l) { return json_int(l, "timestamp_ns") >= b.expire_ns + kSecond; });
   for (Sub& s : subs) {
     // Every sample of this phase stamped well before the expiry the call returned shows the
     // holder; every one after it shows none.
