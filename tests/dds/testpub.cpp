@@ -130,15 +130,16 @@ int run(int argc, char** argv) {
   const auto wait_end = Clock::now() + std::chrono::duration<double>(wait_timeout_s);
   while (wait_subscribers > 0 && !g_stop.load()) {
     const auto st = pub->stats();
+    // spg-telemetry reads the state on the v2 topic (GripperState2).
     const bool sweeping = sweeps > 0;  // state only: event and profile readers not needed
-    if (st.state_subscribers >= wait_subscribers &&
+    if (st.state_v2_subscribers >= wait_subscribers &&
         (!sweeping || (st.event_subscribers >= wait_subscribers &&
                        st.profile_subscribers >= wait_subscribers))) {
       break;
     }
     if (Clock::now() > wait_end) {
       std::fprintf(stderr, "testpub: only %u/%u/%u of %u subscribers matched\n",
-                   st.state_subscribers, st.event_subscribers, st.profile_subscribers,
+                   st.state_v2_subscribers, st.event_subscribers, st.profile_subscribers,
                    wait_subscribers);
       return 3;
     }
