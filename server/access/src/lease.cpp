@@ -16,8 +16,9 @@ using std::chrono::milliseconds;
 
 std::string random_id() {
   unsigned char bytes[16];
-  if (RAND_bytes(bytes, sizeof bytes) != 1)
+  if (RAND_bytes(bytes, sizeof bytes) != 1) {
     throw Unavailable("RANDOM_FAILED", "no random bytes for a lease id (libcrypto)");
+  }
   std::string hex;
   char buf[3];
   for (unsigned char b : bytes) {
@@ -64,31 +65,36 @@ void LeaseManager::publish_locked() {
 Lease LeaseManager::acquire(const std::string& who) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto t = now();
-  if (!id_.empty() && t < expires_)
+  if (!id_.empty() && t < expires_) {
     throw FailedPrecondition("LEASE_HELD", "the lease is held by '" + holder_ + "' (expires in " +
                                                seconds(duration_cast<milliseconds>(expires_ - t)) +
                                                " unless retained)");
+  }
   spdlog::info("lease acquired by '{}' (timeout {})", who, seconds(timeout_));
   return issue_locked(who);
 }
 
 void LeaseManager::check_locked(const std::string& who, const std::string& id,
                                 bool allow_expired) const {
-  if (id_.empty())
+  if (id_.empty()) {
     throw FailedPrecondition("LEASE_REQUIRED",
                              "this call needs the lease (metadata spg-lease) and nobody holds "
                              "it: AcquireLease first");
-  if (id.empty())
+  }
+  if (id.empty()) {
     throw FailedPrecondition(
         "LEASE_REQUIRED",
         "this call needs the lease (metadata spg-lease); it is held by '" + holder_ + "'");
-  if (!same(id, id_) || who != holder_)
+  }
+  if (!same(id, id_) || who != holder_) {
     throw FailedPrecondition("LEASE_NOT_HELD",
                              "that is not the current lease: it is held by '" + holder_ + "'");
-  if (!allow_expired && now() >= expires_)
+  }
+  if (!allow_expired && now() >= expires_) {
     throw FailedPrecondition("LEASE_EXPIRED", "the lease of '" + holder_ +
                                                   "' expired (not retained within " +
                                                   seconds(timeout_) + "): AcquireLease again");
+  }
 }
 
 Lease LeaseManager::retain(const std::string& who, const std::string& id) {
@@ -111,7 +117,9 @@ void LeaseManager::give_back(const std::string& who, const std::string& id) {
 Lease LeaseManager::take(const std::string& who, std::string* previous_holder) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string previous = id_.empty() ? std::string() : holder_;
-  if (previous_holder != nullptr) *previous_holder = previous;
+  if (previous_holder != nullptr) {
+    *previous_holder = previous;
+  }
   spdlog::warn("lease taken by '{}' from '{}'", who, previous.empty() ? "nobody" : previous);
   return issue_locked(who);
 }
@@ -124,12 +132,16 @@ void LeaseManager::require(const std::string& who, const std::string& id) const 
 LeaseStatus LeaseManager::status() const {
   std::lock_guard<std::mutex> lock(mutex_);
   LeaseStatus s;
-  if (id_.empty()) return s;
+  if (id_.empty()) {
+    return s;
+  }
   const auto t = now();
   s.held = true;
   s.holder = holder_;
   s.expired = t >= expires_;
-  if (!s.expired) s.remaining = duration_cast<milliseconds>(expires_ - t);
+  if (!s.expired) {
+    s.remaining = duration_cast<milliseconds>(expires_ - t);
+  }
   return s;
 }
 
