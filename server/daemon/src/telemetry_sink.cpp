@@ -34,8 +34,9 @@ void TelemetrySink::operation(domain::OpEvent kind, const std::string& operation
     e.step = step;
     e.step_count = step_count;
     e.reason = reason;
-    if (!pub_.publish_event(e))
+    if (!pub_.publish_event(e)) {
       spdlog::warn("telemetry: event not published: {}", pub_.stats().last_error);
+    }
   } catch (const std::exception& ex) {
     spdlog::warn("telemetry: event failed: {}", ex.what());
   } catch (...) {
@@ -45,8 +46,9 @@ void TelemetrySink::operation(domain::OpEvent kind, const std::string& operation
 void TelemetrySink::profile(const StiffnessProfile& profile, const std::string& profile_id,
                             const std::string& label) noexcept {
   try {
-    if (!pub_.publish_profile(profile, profile_id, label))
+    if (!pub_.publish_profile(profile, profile_id, label)) {
       spdlog::warn("telemetry: profile {} not published: {}", profile_id, pub_.stats().last_error);
+    }
   } catch (const std::exception& ex) {
     spdlog::warn("telemetry: profile failed: {}", ex.what());
   } catch (...) {
