@@ -17,4 +17,4 @@ set_property(GLOBAL APPEND PROPERTY SPG_FUZZ_TARGETS fuzz_requests)
 
 # The seed corpus generator (not built by default): `make_fuzz_requests_corpus <folder>`.
 add_executable(make_fuzz_requests_corpus EXCLUDE_FROM_ALL make_corpus.cpp)
-target_link_libraries(make_fuzz_requests_corpus PRIVATE spg_proto spg_warnings)
+target_link_libraries(make_fuzz_requests_corpus PRIVATE spg_proto opencv_imgcodecs spg_warnings)
