@@ -5,5 +5,5 @@ foreach(t ${SPG_CORE_TESTS})
   add_executable(spg_core_${t} ${t}.cpp test_data.hpp)
   target_link_libraries(spg_core_${t}
     PRIVATE spg::core spg::test_support GTest::gtest GTest::gtest_main spg_warnings)
-  gtest_discover_tests(spg_core_${t} PROPERTIES LABELS unit)
+  gtest_discover_tests(spg_core_${t} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -4,7 +4,7 @@
 add_executable(test_security_units test_lease.cpp test_tokens.cpp test_security_config.cpp)
 target_link_libraries(test_security_units PRIVATE spg_access spg_server GTest::gtest_main
                       spg_warnings)
-gtest_discover_tests(test_security_units PROPERTIES LABELS unit)
+gtest_discover_tests(test_security_units PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(test_security_service fixture.cpp test_access_matrix.cpp test_tls.cpp
   test_lease_service.cpp)

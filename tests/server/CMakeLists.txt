@@ -4,7 +4,7 @@ add_executable(test_server_units test_config.cpp test_config_security.cpp test_s
 target_link_libraries(test_server_units PRIVATE spg_server spg_storage spg_api GTest::gtest_main spg_warnings
   SQLite::SQLite3)
 target_compile_definitions(test_server_units PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
-gtest_discover_tests(test_server_units PROPERTIES LABELS unit)
+gtest_discover_tests(test_server_units PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The real Daemon (mock driver, temporary SQLite, 127.0.0.1:0) and a real client channel.
 add_executable(test_server_service test_service_errors.cpp test_service_motion.cpp
