@@ -2,8 +2,9 @@
 # Sets up (Debian packages), builds and runs the whole test suite. Fails loudly on any failure.
 #   1. the default build and every ctest (unit, integration, DDS, interop, lint, benches briefly);
 #   2. fuzzing: every parser of outside input for SPG_FUZZ_SECONDS each (docs/fuzzing.md);
-#   3. the unit and integration tests again under AddressSanitizer + UBSan (preset asan): off by
-#      default until it has been run end to end on this tree (SPG_ASAN=1 runs it);
+#   3. the unit and integration tests again under AddressSanitizer + UBSan (preset asan; any
+#      report, leak included, of any instrumented process fails the stage): off by default until
+#      it has been run end to end on this tree (SPG_ASAN=1 runs it);
 #   4. the actuation owner, the procedures and the domain driven from several threads without
 #      gRPC under ThreadSanitizer (preset tsan).
 # SPG_FUZZ_SECONDS=0 or SPG_TSAN=0 skip a stage, SPG_ASAN=1 adds stage 3; SPG_PRESET picks stage
@@ -33,8 +34,20 @@ if [[ "${SPG_ASAN:-0}" != 0 ]]; then
   stage "3/4 unit and integration tests under ASan + UBSan"
   cmake --preset asan
   cmake --build --preset asan -j "$jobs"
+  # Every instrumented process (test programs, and the spgd, spgctl and spg-telemetry they start,
+  # whose stderr goes to their own logs) writes its reports to one folder: any file there fails.
+  reports="$PWD/build/asan/sanitizer-reports"
+  rm -rf "$reports" && mkdir -p "$reports"
   # Lint and the package test check the tree, not the code's behaviour: they ran in stage 1.
-  ctest --preset asan -j "$jobs" -L "unit|integration" -E "^lint\.|^package\."
+  asan_status=0
+  ASAN_OPTIONS="log_path=$reports/asan" UBSAN_OPTIONS="log_path=$reports/ubsan" \
+    ctest --preset asan -j "$jobs" -L "unit|integration" -E "^lint\.|^package\." || asan_status=$?
+  if compgen -G "$reports/*" >/dev/null; then
+    echo "sanitizer reports (one file per process, in $reports):" >&2
+    for r in "$reports"/*; do echo "--- $r" >&2; cat "$r" >&2; done
+    asan_status=1
+  fi
+  [[ $asan_status -eq 0 ]] || { echo "stage 3 failed" >&2; exit 1; }
 fi
 
 if [[ "${SPG_TSAN:-1}" != 0 ]]; then
