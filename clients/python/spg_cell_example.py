@@ -176,6 +176,7 @@ def main():
         "applied_pressure_kpa": grasp.applied_pressure_kpa,
         "measured_force_n": grasp.measured_force_n,
         "measured_deformation_mm": grasp.measured_deformation_mm,
+        "revised_profile_id": grasp.revised_profile_id,
     }
     print("RESULT " + json.dumps({k: json_value(v) for k, v in result.items()}))
     return 0

@@ -40,7 +40,7 @@ bool not_busy(const v1::GripperState& s) { return s.kind() != v1::GRIPPER_STATE_
 /// A motion running on its own thread; remembers how it ended.
 class Background {
  public:
-  explicit Background(std::function<void()> call)
+  explicit Background(const std::function<void()>& call)
       : thread_([this, call] {
           try {
             call();
@@ -68,7 +68,7 @@ v1::SenseStiffnessRequest short_sweep() {
   return r;
 }
 
-TEST(Lifecycle, FirstStartHasTheShippedModelAndTheStudyTemplates) {
+TEST(Lifecycle, FirstStartHasTheShippedModelAndTheMocksMeasuredTemplates) {
   TempDir dir("spg-first");
   Daemon daemon(dir.path());
   const client::Client c({daemon.address(), 30s});
@@ -82,13 +82,17 @@ TEST(Lifecycle, FirstStartHasTheShippedModelAndTheStudyTemplates) {
   for (const auto& t : templates_list.templates()) labels.push_back(t.label());
   std::sort(labels.begin(), labels.end());
   EXPECT_EQ(labels, (std::vector<std::string>{"medium", "slim", "thick", "thin"}));
-  // The built-in template is the study's table: medium at 2.5 mm is 1.763 N.
+  // On the mock the seeded templates are the mock's tubes measured by its own simulated
+  // compression test (docs/daemon.md), not the study's Table 18 that defines those tubes: medium
+  // at 2.5 mm is near Table 18's 1.763 N (the tube is that table) but not a copy of it.
   const auto medium = c.get_template("medium");
+  EXPECT_EQ(medium.source(), "mock_compression_test");
   bool found = false;
   for (const auto& p : medium.points()) {
     if (std::fabs(p.deformation_mm() - 2.5) < 1e-9) {
       found = true;
-      EXPECT_DOUBLE_EQ(p.force_n(), 1.763);
+      EXPECT_NEAR(p.force_n(), 1.763, 0.05);
+      EXPECT_NE(p.force_n(), 1.763);
     }
   }
   EXPECT_TRUE(found);

@@ -44,7 +44,12 @@ TEST(PythonExample, SensesAndGraspsByForce) {
   const auto state = c.get_state().state();
   EXPECT_EQ(state.kind(), v1::GRIPPER_STATE_KIND_HOLDING);
   EXPECT_NEAR(state.commanded_pressure_kpa(), applied, 0.11);
-  EXPECT_EQ(state.latest_profile_id(), f.at("profile_id").string_value());
+  // The closed loop stored a revision of the sensed profile (the online estimate): it is the
+  // latest profile now.
+  const std::string revised = f.at("revised_profile_id").string_value();
+  EXPECT_FALSE(revised.empty());
+  EXPECT_NE(revised, f.at("profile_id").string_value());
+  EXPECT_EQ(state.latest_profile_id(), revised);
   c.release();
 
   // A failing call: exit 1 with the status code name on stderr.
