@@ -90,7 +90,7 @@ int main(int argc, char** argv) try {
   std::printf("[bench] lifecycle: %d runs each%s\n", runs,
               args.quick ? " (quick: figures not meaningful)" : "");
   spg::test::TempDir dir(args.work, "bench-lifecycle");
-  const fs::path d = dir.path();
+  const fs::path& d = dir.path();
   spg::test::write_file(d / "spgd.yaml",
                         spg::test::Daemon::config_yaml(d, spg::test::DaemonOptions{}));
   Server spg{{spg::test::spgd_path(), "--config", (d / "spgd.yaml").string(), "--address-file",

@@ -154,7 +154,7 @@ TEST(SpaFit, DuplicateRowsAreReportedAndUsedOnce) {
 
 TEST(SpaFit, BadInputHasStableReasons) {
   using V = std::vector<CalibrationPoint>;
-  auto fit = [](V v) { return [v] { fit_spa_model(v); }; };
+  auto fit = [](const V& v) { return [v] { fit_spa_model(v); }; };
   EXPECT_EQ(reason_of<InvalidArgument>(fit({})), "EMPTY_TABLE");
   EXPECT_EQ(reason_of<InvalidArgument>(fit({{0, 10, NAN}, {1, 10, 1}, {2, 10, 1}})), "NON_FINITE");
   EXPECT_EQ(reason_of<InvalidArgument>(fit({{0, -10, 1}, {1, -10, 1}, {2, -10, 1}})),

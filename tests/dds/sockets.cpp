@@ -40,8 +40,9 @@ std::string address_of(const std::string& hex) {
   } else {
     in6_addr a{};
     for (int w = 0; w < 4; ++w) {
-      const auto word = static_cast<uint32_t>(std::stoul(hex.substr(w * 8, 8), nullptr, 16));
-      std::memcpy(&a.s6_addr[w * 4], &word, 4);
+      const auto word = static_cast<uint32_t>(
+          std::stoul(hex.substr(static_cast<std::size_t>(w) * 8, 8), nullptr, 16));
+      std::memcpy(&a.s6_addr[static_cast<std::size_t>(w) * 4], &word, 4);
     }
     inet_ntop(AF_INET6, &a, text, sizeof text);
   }

@@ -8,7 +8,7 @@ using namespace spg;
 using namespace spg::drivers;
 
 namespace {
-std::unique_ptr<MockDriver> configured(MockConfig c) {
+std::unique_ptr<MockDriver> configured(const MockConfig& c) {
   auto d = std::make_unique<MockDriver>(c);
   EXPECT_TRUE(d->configure().ok);
   return d;

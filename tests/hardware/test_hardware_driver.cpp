@@ -15,7 +15,7 @@ namespace {
 using test::ModbusTestServer;
 
 HardwareDevices devices(const ModbusTestServer& srv, int channels = 1,
-                        std::shared_ptr<test::FakeCameraControl> camera = nullptr) {
+                        const std::shared_ptr<test::FakeCameraControl>& camera = nullptr) {
   HardwareDevices d;
   for (int i = 0; i < channels; ++i) {
     ModbusRegulatorConfig c{i == 0 ? "left" : "right", test::local_endpoint(srv.port(), 100, 1),

@@ -166,9 +166,10 @@ TEST_F(Errors, NanAndNegativeTargetsAreInvalidArguments) {
       {"target_pressure_kpa", pressure(nan)},
       {"target_pressure_kpa", pressure(-10.0)},
       {"target_force_n", force(INFINITY)}};
-  for (const auto& [field, request] : cases) {
-    const auto e = expect_error([&] { c().grasp(request); }, grpc::StatusCode::INVALID_ARGUMENT,
-                                request.ShortDebugString());
+  for (const auto& entry : cases) {
+    const auto& [field, request] = entry;
+    const auto e = expect_error([&] { c().grasp(entry.second); },
+                                grpc::StatusCode::INVALID_ARGUMENT, request.ShortDebugString());
     EXPECT_EQ(e.detail().field(), field) << request.ShortDebugString();
   }
   v1::SenseStiffnessRequest sweep;

@@ -75,7 +75,7 @@ void run_scenario(bool ros2) {
   // Late joiners: Cyclone's spg-telemetry (the reference) and Fast DDS on the native topics
   // (and on the ROS 2 topics).
   std::vector<Sub> subs;
-  auto start = [&](const std::string& name, std::vector<std::string> argv) {
+  auto start = [&](const std::string& name, const std::vector<std::string>& argv) {
     Sub s{name, dir + "/" + name + ".out", nullptr};
     s.child = std::make_unique<Child>(argv, s.out, dir + "/" + name + ".err");
     subs.push_back(std::move(s));

@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spg/v1/error.pb.h"
@@ -42,7 +43,7 @@ inline RawReply raw_call(const std::shared_ptr<grpc::Channel>& channel, const st
   generic.UnaryCall(&c, "/spg.v1.Gripper/" + method, grpc::StubOptions(), &in, &out,
                     [&](grpc::Status s) {
                       std::lock_guard<std::mutex> lock(m);
-                      reply.status = s;
+                      reply.status = std::move(s);
                       done = true;
                       cv.notify_one();
                     });

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <limits>
 #include <mutex>
+#include <utility>
 
 #include "service_fixture.hpp"
 
@@ -111,7 +112,8 @@ TEST_F(ServiceTest, NanAndNegativeTargetsAreInvalidArguments) {
 }
 
 TEST_F(ServiceTest, BadSweepRequestsMoveNothingAndStoreNothing) {
-  const auto refuse = [&](v1::SenseStiffnessRequest req, StatusCode code, const char* reason) {
+  const auto refuse = [&](const v1::SenseStiffnessRequest& req, StatusCode code,
+                          const char* reason) {
     v1::SenseStiffnessResponse r;
     auto c = ctx();
     EXPECT_EQ(stub_->SenseStiffness(c.get(), req, &r).error_code(), code) << reason;
@@ -228,7 +230,7 @@ TEST_F(ServiceTest, HealthServiceServes) {
   generic.UnaryCall(&c, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &empty_request,
                     &response, [&](grpc::Status s) {
                       std::lock_guard<std::mutex> lock(m);
-                      status = s;
+                      status = std::move(s);
                       done = true;
                       cv.notify_one();
                     });

@@ -16,8 +16,8 @@ namespace {
 const BoardSpec kBoard{9, 6, 10.0};
 
 /// Board pose: centre point and tilt (rad) about x then y, then roll about z.
-StereoImages view(const StereoCalibration& cal, cv::Vec3d centre, double ax, double ay, double az,
-                  uint64_t seed) {
+StereoImages view(const StereoCalibration& cal, const cv::Vec3d& centre, double ax, double ay,
+                  double az, uint64_t seed) {
   cv::Mat R;
   cv::Rodrigues(cv::Vec3d(ax, ay, az), R);
   const cv::Matx33d Rb(R);

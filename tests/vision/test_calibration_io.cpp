@@ -42,7 +42,7 @@ TEST(CalibrationIo, YamlAndJsonRoundTrip) {
   const StereoCalibration c = study_calibration_distorted();
   for (bool json : {false, true}) {
     const std::string text = calibration_to_string(c, json);
-    EXPECT_EQ(text.find("{") == 0, json) << text.substr(0, 40);
+    EXPECT_EQ(text.find('{') == 0, json) << text.substr(0, 40);
     expect_same(calibration_from_string(text), c);
   }
 }
@@ -73,20 +73,20 @@ TEST(CalibrationIo, WrongShapesAndNonFiniteAreNamed) {
   const size_t data = bad_shape.find("data: [", k1pos);
   ASSERT_NE(rows, std::string::npos);
   bad_shape.replace(rows, 7, "rows: 1");
-  const size_t close = bad_shape.find("]", data);
+  const size_t close = bad_shape.find(']', data);
   bad_shape.replace(data, close - data + 1, "data: [ 1., 0., 0. ]");
   expect_refused(bad_shape, "K1");
 
   std::string nan_t = good;
   const size_t tpos = nan_t.find("T:");
   const size_t tdata = nan_t.find("data: [", tpos);
-  nan_t.replace(tdata, nan_t.find("]", tdata) - tdata + 1, "data: [ -60., .nan, 0. ]");
+  nan_t.replace(tdata, nan_t.find(']', tdata) - tdata + 1, "data: [ -60., .nan, 0. ]");
   expect_refused(nan_t, "T");
 
   std::string not_rotation = good;
   const size_t rpos = not_rotation.find("\nR:");
   const size_t rdata = not_rotation.find("data: [", rpos);
-  not_rotation.replace(rdata, not_rotation.find("]", rdata) - rdata + 1,
+  not_rotation.replace(rdata, not_rotation.find(']', rdata) - rdata + 1,
                        "data: [ 2., 0., 0., 0., 1., 0., 0., 0., 1. ]");
   expect_refused(not_rotation, "R");
 }

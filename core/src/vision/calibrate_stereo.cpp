@@ -121,7 +121,8 @@ CalibrationReport calibrate_stereo(const std::vector<StereoImages>& views, const
     rep.view_rms_px.push_back(std::sqrt(0.5 * (e1 * e1 + e2 * e2)));
   }
   std::vector<double> sorted = rep.view_rms_px;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
   rep.flag_rms_px = std::max(1.0, 3.0 * sorted[sorted.size() / 2]);
   for (size_t i = 0; i < rep.view_rms_px.size(); ++i)
     if (rep.view_rms_px[i] > rep.flag_rms_px) rep.flagged_views.push_back(rep.used_views[i]);

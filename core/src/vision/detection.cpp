@@ -82,7 +82,8 @@ bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward
       prof[k + half] = grey_at(g, q.x, q.y);
     }
     const double dark = 0.5 * (prof[0] + prof[1]);
-    const double light = 0.5 * (prof[2 * half] + prof[2 * half - 1]);
+    const std::ptrdiff_t last = 2 * static_cast<std::ptrdiff_t>(half);
+    const double light = 0.5 * (prof[last] + prof[last - 1]);
     if (light - dark < 25) continue;
     double sum = 0;
     for (double v : prof) sum += std::clamp((v - dark) / (light - dark), 0.0, 1.0);
@@ -93,7 +94,8 @@ bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward
     lights.push_back(light);
   }
   if (static_cast<int>(pts.size()) < samples / 2) return false;
-  std::nth_element(lights.begin(), lights.begin() + lights.size() / 2, lights.end());
+  std::nth_element(lights.begin(), lights.begin() + static_cast<std::ptrdiff_t>(lights.size() / 2),
+                   lights.end());
   *light_level = lights[lights.size() / 2];  // median: robust to noise and to a stray profile
   cv::Vec4d l;
   cv::fitLine(pts, l, cv::DIST_L2, 0, 1e-6, 1e-6);
@@ -210,7 +212,9 @@ Detected detect_small(const cv::Mat& part, int f) {
 
 TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt) {
   const Detected d = detect_small(grey, opt.detection_downscale);
-  const double scale = static_cast<double>(grey.cols) / (grey.cols / opt.detection_downscale);
+  // The downscaled image has grey.cols / downscale columns (integer division, as cv::resize).
+  const int small_cols = grey.cols / opt.detection_downscale;
+  const double scale = static_cast<double>(grey.cols) / small_cols;
   TipMarkers out;
   for (auto [m, id, name] : {std::tuple{&out.left, opt.left_marker.id, "left"},
                              std::tuple{&out.right, opt.right_marker.id, "right"}}) {
@@ -262,7 +266,9 @@ bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
     const size_t k = std::find(d.ids.begin(), d.ids.end(), id) - d.ids.begin();
     std::vector<cv::Point2f> c = d.corners[k];
     for (auto& p : c)
-      p += cv::Point2f(static_cast<float>(roi.x / f), static_cast<float>(roi.y / f));
+      // roi.x and roi.y are multiples of f (rounded down above): the divisions are exact.
+      p += cv::Point2f(static_cast<float>(roi.x) / static_cast<float>(f),
+                       static_cast<float>(roi.y) / static_cast<float>(f));
     *m = refine(grey, c, static_cast<double>(f), opt);
     if (!m->found) return false;  // the full frame's search reports it
   }

@@ -66,7 +66,9 @@ struct StereoPipeline::Tracker {
 };
 
 StereoPipeline::StereoPipeline(StereoCalibration calibration, PipelineOptions options)
-    : cal_(std::move(calibration)), opt_(options), tracker_(std::make_shared<Tracker>()) {
+    : cal_(std::move(calibration)),
+      opt_(std::move(options)),
+      tracker_(std::make_shared<Tracker>()) {
   validate_calibration(cal_);
   if (!(opt_.max_epipolar_error_px > 0) || !(opt_.max_reprojection_error_px > 0))
     throw InvalidArgument("PIPELINE_OPTIONS_INVALID", "thresholds must be positive");

@@ -132,7 +132,7 @@ std::vector<AlarmBit> alarm_bits_of(const Scope& s) {
     const auto colon = item.find(':');
     const std::string num = item.substr(0, colon);
     const std::string name = colon == std::string::npos ? "" : item.substr(colon + 1);
-    const auto b = num.find_first_not_of(" ");
+    const auto b = num.find_first_not_of(' ');
     const bool digits =
         b != std::string::npos && num.find_first_not_of("0123456789 ", b) == std::string::npos;
     if (!digits || name.empty() || std::stoi(num) > 15) {

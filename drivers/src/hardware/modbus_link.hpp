@@ -10,7 +10,7 @@
 
 #include "spg/drivers/modbus.hpp"
 
-struct _modbus;
+struct _modbus;  // NOLINT(bugprone-reserved-identifier): libmodbus's own name (modbus_t)
 
 namespace spg::drivers {
 

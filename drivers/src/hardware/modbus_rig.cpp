@@ -18,7 +18,7 @@ std::string mm(double v) {
 class ModbusRig final : public RigDevice {
  public:
   ModbusRig(std::shared_ptr<ModbusLink> link, RigMap map, int unit)
-      : link_(std::move(link)), map_(std::move(map)), unit_(unit) {}
+      : link_(std::move(link)), map_(map), unit_(unit) {}
 
   Status connect() override { return link_->connect(); }
   void disconnect() override { link_->disconnect(); }

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 
@@ -39,7 +40,7 @@ struct AddressFile {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   CLI::App app{"spgd: stiffness-aware soft pneumatic gripper daemon (gRPC spg.v1.Gripper)"};
   std::string config_path;
   std::string address_file;
@@ -89,4 +90,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+// Anything run() did not turn into an exit status (e.g. std::bad_alloc while parsing the command
+// line) ends spgd with status 1 and a line on stderr, never through std::terminate.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fputs("spgd: ", stderr);
+    std::fputs(e.what(), stderr);
+    std::fputs("\n", stderr);
+  } catch (...) {
+    std::fputs("spgd: unknown exception\n", stderr);
+  }
+  return 1;
 }

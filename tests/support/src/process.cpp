@@ -102,7 +102,7 @@ Process::Process(const std::vector<std::string>& argv, const SpawnOptions& optio
 
 Process::~Process() { stop(); }
 
-Process::Process(Process&& other) noexcept : pid_(other.pid_), status_(std::move(other.status_)) {
+Process::Process(Process&& other) noexcept : pid_(other.pid_), status_(other.status_) {
   other.pid_ = -1;
 }
 
@@ -110,7 +110,7 @@ Process& Process::operator=(Process&& other) noexcept {
   if (this != &other) {
     stop();
     pid_ = other.pid_;
-    status_ = std::move(other.status_);
+    status_ = other.status_;
     other.pid_ = -1;
   }
   return *this;

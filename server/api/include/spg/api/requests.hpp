@@ -15,10 +15,10 @@ namespace spg::api {
 
 /// Bounds of request fields (docs/api.md, "Limits").
 inline constexpr std::size_t kMaxNameBytes = 256;  ///< names, labels, ids
-inline constexpr std::size_t kMaxTableBytes = 4 * 1024 * 1024;
+inline constexpr std::size_t kMaxTableBytes = std::size_t{4} * 1024 * 1024;
 inline constexpr std::size_t kMaxGridValues = 1000;
 /// The largest request spgd receives (CalibrateCamera's image pairs; gRPC's default is 4 MiB).
-inline constexpr std::size_t kMaxRequestBytes = 64 * 1024 * 1024;
+inline constexpr std::size_t kMaxRequestBytes = std::size_t{64} * 1024 * 1024;
 inline constexpr std::size_t kMaxImagePairs = 200;
 
 domain::FitCommand to_command(const v1::FitSPAModelRequest& request);

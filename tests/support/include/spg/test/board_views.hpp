@@ -13,8 +13,9 @@ namespace spg::test {
 inline const vision::BoardSpec kTestBoard{9, 6, 10.0};
 
 /// One view: the board centred at `centre` (mm, camera-1 frame), rotated by the Rodrigues vector.
-inline vision::StereoImages board_view(const vision::StereoCalibration& cal, cv::Vec3d centre,
-                                       cv::Vec3d rotation, std::uint64_t seed) {
+inline vision::StereoImages board_view(const vision::StereoCalibration& cal,
+                                       const cv::Vec3d& centre, const cv::Vec3d& rotation,
+                                       std::uint64_t seed) {
   cv::Mat R;
   cv::Rodrigues(rotation, R);
   const cv::Matx33d Rb(R);
