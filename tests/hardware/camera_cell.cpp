@@ -1,7 +1,10 @@
 #include "camera_cell.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "spg/test/files.hpp"
 
@@ -180,6 +183,44 @@ Process CameraCell::spawn(const std::vector<std::string>& argv, const std::strin
   }
   return Process(argv,
                  SpawnOptions{dir_.path() / (name + ".out"), dir_.path() / (name + ".err"), env});
+}
+
+void fit_table_model(client::Client& c) {
+  v1::FitSPAModelRequest fit;
+  fit.set_table_csv(read_data("spa_calibration_srt_m3064.csv"));
+  fit.set_activate(true);
+  c.fit_model(fit);
+}
+
+InterruptedSweep sweep_interrupted_at_third_step(client::Client& c,
+                                                 const std::function<void()>& interrupt) {
+  using namespace std::chrono_literals;
+  v1::SenseStiffnessRequest sweep;
+  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) {
+    sweep.add_pressures_kpa(p);
+  }
+  sweep.set_hold_between_steps(true);
+  std::atomic<bool> third{false}, done{false};
+  InterruptedSweep end;
+  std::thread sense([&] {
+    try {
+      c.sense(sweep, [&](const v1::OperationProgress& p) {
+        if (p.step() >= 3 && p.phase() == "settle") {
+          third = true;
+        }
+      });
+    } catch (const client::RpcError& e) {
+      end.reason = e.reason();
+      end.code = e.code();
+    }
+    done = true;
+  });
+  eventually([&] { return third.load() || done.load(); }, 60s);
+  interrupt();
+  eventually([&] { return done.load(); }, 60s);
+  sense.join();
+  end.reached_third_step = third.load();
+  return end;
 }
 
 }  // namespace spg::test

@@ -4,6 +4,7 @@
 // pressure and serving an MJPEG stream on loopback, and spgd with driver.kind hardware reading
 // both, optionally publishing on DDS (the per-test loopback config of tests/dds).
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,5 +78,21 @@ class CameraCell {
   std::unique_ptr<Process> spgd_;
   std::unique_ptr<client::Client> client_;
 };
+
+/// How a sweep that was interrupted ended.
+struct InterruptedSweep {
+  bool reached_third_step = false;  ///< the interruption came while step 3 (or later) settled
+  grpc::StatusCode code = grpc::StatusCode::OK;
+  std::string reason;
+};
+
+/// Fits the SPA model from the study's calibration table and makes it active.
+void fit_table_model(client::Client& c);
+
+/// Runs a six-step sweep (0 to 100 kPa, held between steps) on its own thread, calls `interrupt`
+/// once its third step is settling (or when the sweep ended before that), and returns how the
+/// sweep ended (waiting at most 60 s for each).
+InterruptedSweep sweep_interrupted_at_third_step(client::Client& c,
+                                                 const std::function<void()>& interrupt);
 
 }  // namespace spg::test

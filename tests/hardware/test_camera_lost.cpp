@@ -35,40 +35,13 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
   ASSERT_TRUE(wait_for_text(cell.path("sub.out"), "\"topic\":\"state\"", sub, 60s))
       << "the subscriber receives no state from spgd:\n"
       << cell.spgd_log();
-  v1::FitSPAModelRequest fit;
-  fit.set_table_csv(read_data("spa_calibration_srt_m3064.csv"));
-  fit.set_activate(true);
-  c.fit_model(fit);
+  fit_table_model(c);
 
-  // The sweep runs in a thread; the peer is stopped once its third step is settling.
-  v1::SenseStiffnessRequest sweep;
-  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) {
-    sweep.add_pressures_kpa(p);
-  }
-  sweep.set_hold_between_steps(true);
-  std::atomic<bool> third{false}, done{false};
-  std::string reason;
-  grpc::StatusCode code = grpc::StatusCode::OK;
-  std::thread sense([&] {
-    try {
-      c.sense(sweep, [&](const v1::OperationProgress& p) {
-        if (p.step() >= 3 && p.phase() == "settle") {
-          third = true;
-        }
-      });
-    } catch (const RpcError& e) {
-      reason = e.reason();
-      code = e.code();
-    }
-    done = true;
-  });
-  const bool reached = eventually([&] { return third.load() || done.load(); }, 60s);
-  cell.stop_peer();
-  ASSERT_TRUE(eventually([&] { return done.load(); }, 30s));
-  sense.join();
-  ASSERT_TRUE(reached && third.load()) << "the sweep ended before its third step: " << reason;
-  EXPECT_EQ(code, grpc::StatusCode::UNAVAILABLE);
-  EXPECT_EQ(reason, "CAMERA_LOST");
+  // The peer is stopped once the sweep's third step is settling.
+  const InterruptedSweep end = sweep_interrupted_at_third_step(c, [&] { cell.stop_peer(); });
+  ASSERT_TRUE(end.reached_third_step) << "the sweep ended before its third step: " << end.reason;
+  EXPECT_EQ(end.code, grpc::StatusCode::UNAVAILABLE);
+  EXPECT_EQ(end.reason, "CAMERA_LOST");
 
   // The daemon is up: the state names the fault; the regulator was vented.
   const auto st = c.get_state().state();

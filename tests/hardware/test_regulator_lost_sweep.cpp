@@ -21,39 +21,13 @@ using client::RpcError;
 TEST(SpgdCamera, ARegulatorDroppedMidSweepIsUnavailableThenTheNextSweepSucceeds) {
   CameraCell cell("reglost");
   auto& c = cell.client();
-  v1::FitSPAModelRequest fit;
-  fit.set_table_csv(read_data("spa_calibration_srt_m3064.csv"));
-  fit.set_activate(true);
-  c.fit_model(fit);
+  fit_table_model(c);
 
-  v1::SenseStiffnessRequest sweep;
-  for (double p : {0.0, 20.0, 40.0, 60.0, 80.0, 100.0}) {
-    sweep.add_pressures_kpa(p);
-  }
-  sweep.set_hold_between_steps(true);
-  std::atomic<bool> third{false}, done{false};
-  std::string reason;
-  grpc::StatusCode code = grpc::StatusCode::OK;
-  std::thread sense([&] {
-    try {
-      c.sense(sweep, [&](const v1::OperationProgress& p) {
-        if (p.step() >= 3 && p.phase() == "settle") {
-          third = true;
-        }
-      });
-    } catch (const RpcError& e) {
-      reason = e.reason();
-      code = e.code();
-    }
-    done = true;
-  });
-  const bool reached = eventually([&] { return third.load() || done.load(); }, 60s);
-  cell.sim_control(R"({"drop": true})");
-  ASSERT_TRUE(eventually([&] { return done.load(); }, 60s));
-  sense.join();
-  ASSERT_TRUE(reached && third.load()) << "the sweep ended before its third step: " << reason;
-  EXPECT_EQ(code, grpc::StatusCode::UNAVAILABLE);
-  EXPECT_EQ(reason, "DEVICE_LOST");
+  const InterruptedSweep end =
+      sweep_interrupted_at_third_step(c, [&] { cell.sim_control(R"({"drop": true})"); });
+  ASSERT_TRUE(end.reached_third_step) << "the sweep ended before its third step: " << end.reason;
+  EXPECT_EQ(end.code, grpc::StatusCode::UNAVAILABLE);
+  EXPECT_EQ(end.reason, "DEVICE_LOST");
 
   const auto st = c.get_state().state();
   EXPECT_EQ(st.kind(), v1::GRIPPER_STATE_KIND_FAULT) << st.DebugString();
