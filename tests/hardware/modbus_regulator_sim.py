@@ -125,6 +125,48 @@ def exception_manipulator(device):
     return manipulate
 
 
+async def serve_tcp(device, port, address_file, control, state, response_manipulator=None):
+    """Serves `device` (a slave context with `control` and `state(listening)`) over Modbus TCP on
+    127.0.0.1:`port` until SIGTERM/SIGINT: writes the bound address to `address_file`, rereads the
+    JSON `control` file and rewrites the `state` file every 20 ms; `drop` in the control closes
+    every connection and stops listening until it is false again (same port)."""
+    context = ModbusServerContext(slaves=device, single=True)
+    loop = asyncio.get_running_loop()
+    kwargs = {"response_manipulator": response_manipulator} if response_manipulator else {}
+    modbus = ModbusTcpServer(context, address=("127.0.0.1", port), loop=loop, **kwargs)
+    done = asyncio.Event()
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        loop.add_signal_handler(sig, done.set)
+
+    async def listen(port):
+        return await loop.create_server(lambda: ModbusConnectedRequestHandler(modbus),
+                                        "127.0.0.1", port, reuse_address=True)
+
+    server = await listen(port)
+    port = server.sockets[0].getsockname()[1]
+    write_atomically(address_file, f"127.0.0.1:{port}\n")
+    while not done.is_set():
+        try:
+            with open(control, encoding="utf-8") as f:
+                device.control = json.load(f)
+        except (OSError, ValueError):
+            device.control = {}
+        if device.control.get("drop") and server is not None:
+            server.close()
+            for handler in list(modbus.active_connections.values()):
+                handler.transport.abort()
+            server = None
+        elif not device.control.get("drop") and server is None:
+            server = await listen(port)
+        write_atomically(state, json.dumps(device.state(server is not None)))
+        try:
+            await asyncio.wait_for(done.wait(), 0.02)
+        except asyncio.TimeoutError:
+            pass
+    if server is not None:
+        server.close()
+
+
 async def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--port", type=int, default=0)
@@ -137,41 +179,8 @@ async def main():
     args = ap.parse_args()
 
     device = Regulator(args.tau, args.noise, args.seed)
-    context = ModbusServerContext(slaves=device, single=True)
-    loop = asyncio.get_running_loop()
-    modbus = ModbusTcpServer(context, address=("127.0.0.1", args.port), loop=loop,
-                             response_manipulator=exception_manipulator(device))
-    done = asyncio.Event()
-    for sig in (signal.SIGTERM, signal.SIGINT):
-        loop.add_signal_handler(sig, done.set)
-
-    async def listen(port):
-        return await loop.create_server(lambda: ModbusConnectedRequestHandler(modbus),
-                                        "127.0.0.1", port, reuse_address=True)
-
-    server = await listen(args.port)
-    port = server.sockets[0].getsockname()[1]
-    write_atomically(args.address_file, f"127.0.0.1:{port}\n")
-    while not done.is_set():
-        try:
-            with open(args.control, encoding="utf-8") as f:
-                device.control = json.load(f)
-        except (OSError, ValueError):
-            device.control = {}
-        if device.control.get("drop") and server is not None:
-            server.close()
-            for handler in list(modbus.active_connections.values()):
-                handler.transport.abort()
-            server = None
-        elif not device.control.get("drop") and server is None:
-            server = await listen(port)
-        write_atomically(args.state, json.dumps(device.state(server is not None)))
-        try:
-            await asyncio.wait_for(done.wait(), 0.02)
-        except asyncio.TimeoutError:
-            pass
-    if server is not None:
-        server.close()
+    await serve_tcp(device, args.port, args.address_file, args.control, args.state,
+                    exception_manipulator(device))
 
 
 if __name__ == "__main__":

@@ -29,22 +29,12 @@ import asyncio
 import bisect
 import json
 import math
-import os
 import random
-import signal
 import struct
 import time
 
-from pymodbus.datastore import ModbusServerContext
 from pymodbus.interfaces import IModbusSlaveContext
-from pymodbus.server.async_io import ModbusConnectedRequestHandler, ModbusTcpServer
-
-
-def write_atomically(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+from modbus_regulator_sim import serve_tcp  # this folder: the same TCP serving loop
 
 
 class Finger:
@@ -157,40 +147,7 @@ async def main():
     args = ap.parse_args()
 
     rig = Rig(Finger(args.table), args.regulator_state, args.tau, args.noise, args.seed)
-    context = ModbusServerContext(slaves=rig, single=True)
-    loop = asyncio.get_running_loop()
-    modbus = ModbusTcpServer(context, address=("127.0.0.1", args.port), loop=loop)
-    done = asyncio.Event()
-    for sig in (signal.SIGTERM, signal.SIGINT):
-        loop.add_signal_handler(sig, done.set)
-
-    async def listen(port):
-        return await loop.create_server(lambda: ModbusConnectedRequestHandler(modbus),
-                                        "127.0.0.1", port, reuse_address=True)
-
-    server = await listen(args.port)
-    port = server.sockets[0].getsockname()[1]
-    write_atomically(args.address_file, f"127.0.0.1:{port}\n")
-    while not done.is_set():
-        try:
-            with open(args.control, encoding="utf-8") as f:
-                rig.control = json.load(f)
-        except (OSError, ValueError):
-            rig.control = {}
-        if rig.control.get("drop") and server is not None:
-            server.close()
-            for handler in list(modbus.active_connections.values()):
-                handler.transport.abort()
-            server = None
-        elif not rig.control.get("drop") and server is None:
-            server = await listen(port)
-        write_atomically(args.state, json.dumps(rig.state(server is not None)))
-        try:
-            await asyncio.wait_for(done.wait(), 0.02)
-        except asyncio.TimeoutError:
-            pass
-    if server is not None:
-        server.close()
+    await serve_tcp(rig, args.port, args.address_file, args.control, args.state)
 
 
 if __name__ == "__main__":
