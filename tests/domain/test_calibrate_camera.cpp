@@ -233,3 +233,54 @@ TEST_F(CalibrateCameraTest, CapturingFromACameraWithoutImagesIsAFailedPreconditi
   }
   EXPECT_EQ(storage_->calibration_count(), 0u);
 }
+
+// docs/api.md, "Limits": an uploaded image is bounded in pixels by its header, before it is
+// decoded. Blank images compress to almost nothing, so a few kilobytes declare tens of
+// megapixels: the bound must not depend on the request's size in bytes.
+TEST_F(CalibrateCameraTest, ImagesBeyondThePixelBoundsAreRefusedFromTheirHeadersAndChangeNothing) {
+  const auto blank = [](int w, int h) {
+    return spg::test::png(cv::Mat(h, w, CV_8UC1, cv::Scalar(128)));
+  };
+  const auto pairs_of = [](const std::string& image, std::size_t n) {
+    CalibrateCameraCommand c;
+    CalibrationImages images;
+    for (std::size_t i = 0; i < n; ++i) images.pairs.push_back({image, image, "blank"});
+    c.source = std::move(images);
+    c.board = {9, 6, 10.0};
+    c.min_views = 3;
+    return c;
+  };
+  // One image: 5792 x 5792 = 33,547,264 pixels is within 2^25 = 33,554,432; 5793 x 5793 =
+  // 33,558,849 is beyond. Within, the images are decoded and the request fails later (one view).
+  const std::string at = blank(5792, 5792), above = blank(5793, 5793);
+  std::printf("[figures] a blank 5793 x 5793 PNG is %zu bytes\n", above.size());
+  EXPECT_EQ(refused(pairs_of(at, 1)).rfind("TOO_FEW_VIEWS", 0), 0u);
+  const std::string one = refused(pairs_of(above, 1));
+  EXPECT_EQ(one.rfind("IMAGE_TOO_LARGE", 0), 0u) << one;
+  EXPECT_NE(one.find("pair 0: the camera 1 image is 5793x5793 pixels"), std::string::npos) << one;
+  // A side: 16384 within, 16385 beyond.
+  EXPECT_EQ(refused(pairs_of(blank(16384, 2), 1)).rfind("TOO_FEW_VIEWS", 0), 0u);
+  const std::string wide = refused(pairs_of(blank(2, 16385), 1));
+  EXPECT_EQ(wide.rfind("IMAGE_TOO_LARGE", 0), 0u) << wide;
+
+  // The request: 8 pairs of 5792 x 5792 are 536,756,224 pixels, within 2^29 = 536,870,912:
+  // past the bound, they reach the decoder (pair 0's first image is cut after its header, so
+  // nothing more is decoded). A 9th pair goes beyond (18 x 33,547,264 = 603,850,752 pixels):
+  // refused naming pair 8, with nothing decoded.
+  auto eight = pairs_of(at, 8);
+  std::get<CalibrationImages>(eight.source).pairs[0].cam1 = at.substr(0, 100);
+  const std::string within = refused(eight);
+  EXPECT_EQ(within.rfind("IMAGE_UNREADABLE", 0), 0u) << within;
+  EXPECT_NE(within.find("pair 0: the camera 1 image is not an image file OpenCV can decode"),
+            std::string::npos)
+      << within;
+  const std::string nine = refused(pairs_of(at, 9));
+  EXPECT_EQ(nine.rfind("IMAGE_TOO_LARGE", 0), 0u) << nine;
+  EXPECT_NE(nine.find("the images up to pair 8 have 603850752 pixels"), std::string::npos) << nine;
+
+  // A format without a readable size in its header is not decoded at all.
+  const std::string gif = std::string("GIF89a") + std::string(64, '\0');
+  const std::string unknown = refused(pairs_of(gif, 3));
+  EXPECT_EQ(unknown.rfind("IMAGE_UNREADABLE", 0), 0u) << unknown;
+  EXPECT_EQ(storage_->calibration_count(), 0u);
+}

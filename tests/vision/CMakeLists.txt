@@ -8,8 +8,9 @@ add_executable(test_vision
   test_renderer.cpp
   test_pipeline_images.cpp
   test_calibrate.cpp
+  test_image_header.cpp
   stats.hpp)
-target_link_libraries(test_vision PRIVATE spg_vision spg::sim GTest::gtest_main spg_warnings)
+target_link_libraries(test_vision PRIVATE spg_vision spg::sim opencv_imgcodecs GTest::gtest_main spg_warnings)
 gtest_discover_tests(test_vision PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(SPG_BUILD_BENCHMARKS)

@@ -7,7 +7,8 @@ add_library(spg_vision STATIC
   triangulation.cpp
   detection.cpp
   pipeline.cpp
-  deflection.cpp)
+  deflection.cpp
+  image_header.cpp)
 add_library(spg::vision ALIAS spg_vision)
 # Its headers use cv::Mat and cv::Matx (opencv_core); the algorithms' modules are private; the two
 # cameras are searched in parallel (Threads).

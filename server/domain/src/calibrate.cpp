@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "oplog.hpp"
 #include "spg/domain/validate.hpp"
 #include "spg/vision/calibration.hpp"
+#include "spg/vision/image_header.hpp"
 
 namespace spg::domain {
 namespace {
@@ -37,30 +39,90 @@ vision::BoardSpec board_of(const ChessboardSpec& b) {
   return {b.inner_cols, b.inner_rows, b.square_mm};
 }
 
-cv::Mat decode(const std::string& bytes, std::size_t index, const char* which) {
+/// Uploaded images are bounded in pixels from their headers, before anything is decoded: one
+/// image at most kMaxImageSidePx a side and kMaxImagePixels in all (a side-by-side 8192 x 4096
+/// pair fits), a request at most kMaxRequestPixels (the views are kept in grey, one byte a
+/// pixel: 512 MiB; 200 pairs of 1280 x 720 take 369 Mpx). docs/api.md, "Limits".
+constexpr std::uint32_t kMaxImageSidePx = 16384;
+constexpr std::uint64_t kMaxImagePixels = std::uint64_t{1} << 25;
+constexpr std::uint64_t kMaxRequestPixels = std::uint64_t{1} << 29;
+
+std::string image_name(std::size_t index, const char* which) {
+  return "pair " + std::to_string(index) + ": the " + which + " image";
+}
+
+/// The declared size of one uploaded image, checked against the per-image bounds.
+vision::EncodedImageSize declared_size(const std::string& bytes, std::size_t index,
+                                       const char* which) {
+  const auto size = vision::encoded_image_size(bytes);
+  if (!size)
+    throw InvalidField("images", "IMAGE_UNREADABLE",
+                       image_name(index, which) +
+                           " is not a PNG, JPEG, BMP, TIFF or PNM file with a readable size");
+  if (size->width > kMaxImageSidePx || size->height > kMaxImageSidePx ||
+      size->pixels() > kMaxImagePixels)
+    throw InvalidField("images", "IMAGE_TOO_LARGE",
+                       image_name(index, which) + " is " + std::to_string(size->width) + "x" +
+                           std::to_string(size->height) + " pixels; at most " +
+                           std::to_string(kMaxImageSidePx) + " a side and " +
+                           std::to_string(kMaxImagePixels) + " pixels");
+  return *size;
+}
+
+/// Every image's declared size is read before any is decoded: a request beyond the pixel
+/// budget is refused without allocating for it.
+std::vector<std::pair<vision::EncodedImageSize, vision::EncodedImageSize>> declared_sizes(
+    const CalibrationImages& images) {
+  std::vector<std::pair<vision::EncodedImageSize, vision::EncodedImageSize>> sizes;
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < images.pairs.size(); ++i) {
+    const EncodedImagePair& p = images.pairs[i];
+    auto s1 = declared_size(p.cam1, i, p.cam2.empty() ? "side-by-side" : "camera 1");
+    auto s2 = p.cam2.empty() ? vision::EncodedImageSize{} : declared_size(p.cam2, i, "camera 2");
+    total += s1.pixels() + s2.pixels();
+    if (total > kMaxRequestPixels)
+      throw InvalidField("images", "IMAGE_TOO_LARGE",
+                         "the images up to pair " + std::to_string(i) + " have " +
+                             std::to_string(total) + " pixels; a request may have at most " +
+                             std::to_string(kMaxRequestPixels));
+    sizes.emplace_back(s1, s2);
+  }
+  return sizes;
+}
+
+/// Decodes one image whose declared size was checked, and keeps it in grey (what the board
+/// search converts it to: the same cv::cvtColor, so the same corners).
+cv::Mat decode(const std::string& bytes, const vision::EncodedImageSize& declared,
+               std::size_t index, const char* which) {
   cv::Mat m;
-  if (!bytes.empty()) {
-    try {
-      m = cv::imdecode(
-          cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-          cv::IMREAD_COLOR);
-    } catch (const cv::Exception&) {
-      m.release();
-    }
+  try {
+    m = cv::imdecode(
+        cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+        cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    m.release();
   }
   if (m.empty())
     throw InvalidField("images", "IMAGE_UNREADABLE",
-                       "pair " + std::to_string(index) + ": the " + which +
-                           " image is not an image file OpenCV can decode");
-  return m;
+                       image_name(index, which) + " is not an image file OpenCV can decode");
+  // EXIF orientation may turn a JPEG a quarter; its pixel count stays the declared one.
+  if (m.total() != declared.pixels())
+    throw InvalidField("images", "IMAGE_UNREADABLE",
+                       image_name(index, which) + " declares " + std::to_string(declared.width) +
+                           "x" + std::to_string(declared.height) + " pixels but decodes to " +
+                           std::to_string(m.cols) + "x" + std::to_string(m.rows));
+  cv::Mat grey;
+  cv::cvtColor(m, grey, cv::COLOR_BGR2GRAY);
+  return grey;
 }
 
 std::vector<vision::StereoImages> decode_pairs(const CalibrationImages& images) {
+  const auto sizes = declared_sizes(images);
   std::vector<vision::StereoImages> views;
   for (std::size_t i = 0; i < images.pairs.size(); ++i) {
     const EncodedImagePair& p = images.pairs[i];
     vision::StereoImages v;
-    v.cam1 = decode(p.cam1, i, p.cam2.empty() ? "side-by-side" : "camera 1");
+    v.cam1 = decode(p.cam1, sizes[i].first, i, p.cam2.empty() ? "side-by-side" : "camera 1");
     if (p.cam2.empty()) {
       if (v.cam1.cols % 2 != 0)
         throw InvalidField(
@@ -70,7 +132,7 @@ std::vector<vision::StereoImages> decode_pairs(const CalibrationImages& images) 
       v.cam1 = both.colRange(0, both.cols / 2).clone();
       v.cam2 = both.colRange(both.cols / 2, both.cols).clone();
     } else {
-      v.cam2 = decode(p.cam2, i, "camera 2");
+      v.cam2 = decode(p.cam2, sizes[i].second, i, "camera 2");
     }
     const cv::Size size = views.empty() ? v.cam1.size() : views.front().cam1.size();
     if (v.cam1.size() != size || v.cam2.size() != size)
