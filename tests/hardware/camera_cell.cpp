@@ -1,7 +1,15 @@
 #include "camera_cell.hpp"
 
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
+#include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -27,6 +35,38 @@ std::string replace_once(std::string text, const std::string& what, const std::s
   return text.replace(at, what.size(), with);
 }
 
+/// A free loopback port below the kernel's ephemeral range. The peer is stopped and started
+/// again on the port spgd's configuration names; a port from bind(0) is in the ephemeral range,
+/// where, while the peer is down, any other process's bind(0) or connect() may take it (tests
+/// run in parallel) and the restarted peer could not listen. Below the range only processes
+/// that ask for that port by number get it.
+int port_below_the_ephemeral_range() {
+  int low = 32768;
+  std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> low;
+  if (low < 12000) {
+    return 0;  // no room below: take what bind(0) gives
+  }
+  std::mt19937 pick(std::random_device{}());
+  std::uniform_int_distribution<int> in(low - 10000, low - 1);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int port = in(pick);
+    const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (fd < 0) {
+      break;
+    }
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    ::close(fd);
+    if (free) {
+      return port;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 CameraCell::CameraCell(const std::string& name, CameraCellOptions options)
@@ -34,6 +74,7 @@ CameraCell::CameraCell(const std::string& name, CameraCellOptions options)
   const fs::path d = dir_.path();
   sim_control("{}");
   peer_control("{}");
+  peer_port_ = port_below_the_ephemeral_range();
   std::vector<std::string> argv{SPG_TEST_PYTHON,  SPG_TEST_MODBUS_SIM,
                                 "--address-file", (d / "sim.address").string(),
                                 "--control",      (d / "control.json").string(),
@@ -63,6 +104,9 @@ CameraCell::CameraCell(const std::string& name, CameraCellOptions options)
 }
 
 CameraCell::~CameraCell() {
+  if (::testing::Test::HasFailure()) {
+    dir_.keep();  // the logs, the truth and the subscriber's output, for the failure's reader
+  }
   client_.reset();
   if (spgd_) {
     spgd_->stop();

@@ -54,7 +54,8 @@ class CameraCell {
   /// Writes the regulator simulator's / the peer's control file (JSON), atomically.
   void sim_control(const std::string& json);
   void peer_control(const std::string& json);
-  /// Stops the camera peer (SIGTERM: it closes its connections) / starts it again on its port.
+  /// Stops the camera peer (SIGTERM: it closes its connections) / starts it again on its port
+  /// (one below the ephemeral range, so that no other process takes it meanwhile).
   void stop_peer();
   void start_peer();
   /// Every frame the peer rendered so far (all its runs).
@@ -64,7 +65,7 @@ class CameraCell {
   std::filesystem::path path(const std::string& name) const { return dir_.path() / name; }
   /// A child with this cell's DDS environment (stdout to <name>.out).
   Process spawn(const std::vector<std::string>& argv, const std::string& name) const;
-  /// Keeps the directory (logs, truth) after the test, e.g. when it failed.
+  /// Keeps the directory (logs, truth) after the test; done by itself when the test failed.
   void keep() { dir_.keep(); }
 
  private:

@@ -86,9 +86,6 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
   }
   EXPECT_NE(failed.find("CAMERA_LOST"), std::string::npos) << "the FAILED event: " << failed;
   EXPECT_EQ(ddstest::json_str(failed, "operation_kind"), "SenseStiffness") << failed;
-  if (HasFailure()) {
-    cell.keep();
-  }
 }
 
 }  // namespace

@@ -58,9 +58,6 @@ TEST(SpgdCamera, ARegulatorDroppedMidSweepIsUnavailableThenTheNextSweepSucceeds)
   ASSERT_EQ(profile.steps_size(), 3) << profile.DebugString();
   EXPECT_TRUE(profile.steps(2).accepted()) << profile.DebugString();
   EXPECT_EQ(c.get_state().state().kind(), v1::GRIPPER_STATE_KIND_IDLE);
-  if (HasFailure()) {
-    cell.keep();
-  }
 }
 
 }  // namespace

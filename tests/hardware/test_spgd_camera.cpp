@@ -174,9 +174,6 @@ TEST(SpgdCamera, SensesAndGraspsTheTubeThePeerSimulates) {
   const auto rel = c.release();
   EXPECT_NEAR(rel.pressure_kpa(), 0.0, 1.0);
   EXPECT_TRUE(eventually([&] { return cell.sim_state().vent; }, 5s));
-  if (HasFailure()) {
-    cell.keep();
-  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -31,7 +32,10 @@ TempDir::TempDir(const fs::path& root, const std::string& prefix) {
 }
 
 TempDir::~TempDir() {
-  if (keep_ || std::getenv("SPG_TEST_KEEP")) return;
+  if (keep_ || std::getenv("SPG_TEST_KEEP")) {
+    std::fprintf(stderr, "[kept] %s\n", path_.c_str());
+    return;
+  }
   std::error_code ec;
   fs::remove_all(path_, ec);
 }
