@@ -3,12 +3,10 @@
 #   1. the default build and every ctest (unit, integration, DDS, interop, lint, benches briefly);
 #   2. fuzzing: every parser of outside input for SPG_FUZZ_SECONDS each (docs/fuzzing.md);
 #   3. the unit and integration tests again under AddressSanitizer + UBSan (preset asan; any
-#      report, leak included, of any instrumented process fails the stage): off by default until
-#      it has been run end to end on this tree (SPG_ASAN=1 runs it);
+#      report, leak included, of any instrumented process fails the stage);
 #   4. the actuation owner, the procedures and the domain driven from several threads without
 #      gRPC under ThreadSanitizer (preset tsan).
-# SPG_FUZZ_SECONDS=0 or SPG_TSAN=0 skip a stage, SPG_ASAN=1 adds stage 3; SPG_PRESET picks stage
-# 1's preset.
+# SPG_FUZZ_SECONDS=0, SPG_ASAN=0 or SPG_TSAN=0 skip a stage; SPG_PRESET picks stage 1's preset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${SPG_PRESET:-default}"
@@ -30,7 +28,7 @@ if [[ "$fuzz_seconds" != 0 ]]; then
   tests/fuzz/run.sh build/fuzz "$fuzz_seconds"
 fi
 
-if [[ "${SPG_ASAN:-0}" != 0 ]]; then
+if [[ "${SPG_ASAN:-1}" != 0 ]]; then
   stage "3/4 unit and integration tests under ASan + UBSan"
   cmake --preset asan
   cmake --build --preset asan -j "$jobs"

@@ -36,6 +36,16 @@
 #include "ros2PubSubTypes.h"
 #include "telemetryPubSubTypes.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under the asan preset (deploy/test.sh, stage 3): Debian's Fast DDS 2.9 deletes its statistics
+// readers (StatisticsReaderImpl, 64 bytes) through the RTPSReader base (56 bytes) inside
+// libfastrtps when the participant's entities are deleted, which AddressSanitizer reports as
+// new-delete-type-mismatch in every run of this peer (measured: 6 of 6 runs, all with this stack,
+// none in our code). The check is off in this peer program only: spgd and every other
+// instrumented process keep it, and every other ASan check stays on here.
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+#endif
+
 namespace {
 
 using namespace eprosima::fastdds::dds;
