@@ -4,7 +4,9 @@
 add_library(spg_procedures STATIC
   src/motion.cpp
   src/settle.cpp
+  src/capture.cpp
   src/sweep.cpp
+  src/ramp.cpp
   src/rig.cpp
   src/grasp_loop.cpp)
 add_library(spg::procedures ALIAS spg_procedures)

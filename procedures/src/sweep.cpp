@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "capture.hpp"
 #include "spg/core/error.hpp"
 #include "util.hpp"
 
@@ -10,64 +11,10 @@ namespace spg::procedures {
 
 namespace {
 
+using detail::capture_measure;
 using detail::kp;
 using drivers::Driver;
-using drivers::Frame;
 using drivers::Result;
-
-/// Captures n frames and measures them; several valid frames are averaged pixel by pixel.
-vision::FrameMeasurement capture_measure(Driver& driver, const vision::StereoPipeline& pipeline,
-                                         int n, double pressure_kpa, int64_t& stamp_ns,
-                                         double& frame_pressure_kpa) {
-  std::vector<vision::FrameMeasurement> valid;
-  vision::FrameMeasurement last;
-  for (int i = 0; i < n; ++i) {
-    Result<Frame> f = driver.capture();
-    if (!f.ok()) {
-      throw Unavailable(f.status.reason,
-                        "capture at " + kp(pressure_kpa) + " failed: " + f.status.detail);
-    }
-    stamp_ns = f.value.stamp_ns;
-    frame_pressure_kpa = f.value.pressure_kpa;
-    if (f.value.observation) {
-      last = pipeline.measure(*f.value.observation);
-    } else if (f.value.images) {
-      last = pipeline.measure(*f.value.images);
-    } else {
-      throw Unavailable("EMPTY_FRAME", "the driver returned a frame without images or pixels");
-    }
-    if (last.valid) {
-      valid.push_back(last);
-    }
-  }
-  if (valid.size() <= 1) {
-    return valid.empty() ? last : valid.front();
-  }
-  vision::StereoObservation mean = valid.front().observation;
-  const auto acc = [&](vision::Correspondence vision::StereoObservation::*c) {
-    vision::Correspondence sum{{0, 0}, {0, 0}};
-    for (const auto& m : valid) {
-      const vision::Correspondence& x = m.observation.*c;
-      sum.cam1.u += x.cam1.u, sum.cam1.v += x.cam1.v, sum.cam2.u += x.cam2.u;
-      sum.cam2.v += x.cam2.v;
-    }
-    const double k = 1.0 / static_cast<double>(valid.size());
-    mean.*c = {{sum.cam1.u * k, sum.cam1.v * k}, {sum.cam2.u * k, sum.cam2.v * k}};
-  };
-  acc(&vision::StereoObservation::left_tip);
-  acc(&vision::StereoObservation::right_tip);
-  bool edges = true;
-  for (const auto& m : valid) {
-    edges = edges && m.observation.has_edges;
-  }
-  mean.has_edges = edges;
-  if (edges) {
-    acc(&vision::StereoObservation::left_edge);
-    acc(&vision::StereoObservation::right_edge);
-  }
-  mean.undistorted = true;  // the pipeline reports undistorted pixels
-  return pipeline.measure(mean);
-}
 
 /// After the capture: the pressure must still be there (a leak lets it sag).
 void hold_check(Driver& driver, double p, const SettleRule& rule, double frame_pressure) {
@@ -98,38 +45,9 @@ SweepResult sweep_body(Motion& motion, const vision::StereoPipeline& pipeline,
   SweepResult out;
   // Rest frame at 0 kPa.
   report(-1, 0.0, "rest");
-  settle_at(motion, 0.0, plan.settle);
-  int64_t stamp = 0;
-  double frame_p = kNaN;
-  out.rest = capture_measure(driver, pipeline, plan.rest_frames, 0.0, stamp, frame_p);
-  if (!out.rest.valid) {
-    throw FailedPrecondition("REST_FRAME_INVALID", "the 0 kPa rest frame was rejected: " +
-                                                       out.rest.reason + " " + out.rest.detail);
-  }
+  detail::rest_and_gaps(motion, pipeline, plan.settle, plan.rest_frames, plan.object_width_mm, out);
   const vision::DeflectionEstimator estimator(out.rest);
-  if (out.rest.has_object) {
-    out.gaps = estimator.gaps(out.rest);
-  }
-  double width = plan.object_width_mm;
-  out.gap_source = "plan_width";
-  if (!std::isfinite(width) && std::isfinite(driver.object_width_hint_mm())) {
-    width = driver.object_width_hint_mm();
-    out.gap_source = "driver_width";
-  }
-  if (std::isfinite(width)) {
-    const double g = (out.rest.tip_distance_mm - width) / 2.0;
-    out.input.left_gap_mm = out.input.right_gap_mm = g;
-    out.input.object_width_mm = width;
-  } else if (std::isfinite(out.gaps.left_gap_mm) && std::isfinite(out.gaps.right_gap_mm)) {
-    out.gap_source = "edges";
-    out.input.left_gap_mm = out.gaps.left_gap_mm;
-    out.input.right_gap_mm = out.gaps.right_gap_mm;
-    out.input.object_width_mm = out.gaps.object_width_mm;
-  } else {
-    throw FailedPrecondition(
-        "GAP_UNKNOWN", "the rest frame shows no object edges (" + out.rest.object_reason + ": " +
-                           out.rest.object_detail + ") and no object width is known");
-  }
+  double frame_p = kNaN;
   for (int i = 0; i < steps; ++i) {
     const double p = plan.pressures_kpa[i];
     SweepFrame frame;
@@ -140,6 +58,8 @@ SweepResult sweep_body(Motion& motion, const vision::StereoPipeline& pipeline,
     frame.measurement =
         capture_measure(driver, pipeline, plan.frames_per_step, p, frame.stamp_ns, frame_p);
     hold_check(driver, p, plan.settle, frame_p);
+    out.captured_frames += plan.frames_per_step;
+    frame.frames = plan.frames_per_step;
     SweepSample sample;
     sample.pressure_kpa = p;
     frame.valid = frame.measurement.valid;

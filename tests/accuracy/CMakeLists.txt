@@ -1,5 +1,5 @@
 # Accuracy and interval coverage on the mock against its truth (issue 11; docs/accuracy.md).
-add_library(spg_accuracy_support STATIC mock_accuracy.cpp)
+add_library(spg_accuracy_support STATIC mock_accuracy.cpp ramp_compare.cpp)
 target_link_libraries(spg_accuracy_support PUBLIC spg_procedures spg_drivers PRIVATE spg_warnings)
 add_executable(spg-accuracy-bench bench_accuracy.cpp)
 target_link_libraries(spg-accuracy-bench PRIVATE spg_accuracy_support spg_warnings)
@@ -16,3 +16,14 @@ target_link_libraries(spg_accuracy_test_coverage PRIVATE spg_accuracy_support GT
   spg_warnings)
 add_test(NAME accuracy.coverage COMMAND spg_accuracy_test_coverage)
 set_tests_properties(accuracy.coverage PROPERTIES LABELS integration TIMEOUT 600)
+# Step sweep against continuous ramp (docs/performance.md, "Continuous-ramp sensing").
+add_executable(spg-ramp-bench bench_ramp.cpp)
+target_link_libraries(spg-ramp-bench PRIVATE spg_accuracy_support spg_warnings)
+add_test(NAME accuracy.ramp_bench COMMAND spg-ramp-bench 1)
+set_tests_properties(accuracy.ramp_bench PROPERTIES LABELS bench TIMEOUT 600)
+# Ramp against steps on the four tubes: accuracy against the truth, driver time, points.
+add_executable(spg_accuracy_test_ramp test_ramp_vs_steps.cpp)
+target_link_libraries(spg_accuracy_test_ramp PRIVATE spg_accuracy_support GTest::gtest_main
+  spg_warnings)
+add_test(NAME accuracy.ramp_vs_steps COMMAND spg_accuracy_test_ramp)
+set_tests_properties(accuracy.ramp_vs_steps PROPERTIES LABELS integration TIMEOUT 600)

@@ -58,6 +58,7 @@ struct SweepFrame {
   std::string detail;
   vision::FrameMeasurement measurement;
   vision::SideDeflection deflection;
+  int frames = 0;  ///< frames captured for this step (a ramp point: the frames of its bin)
 };
 
 struct SweepResult {
@@ -65,8 +66,10 @@ struct SweepResult {
   vision::FrameMeasurement rest;   ///< the (averaged) 0 kPa frame
   vision::GapEstimate gaps;        ///< from the rest frame's edges (NaN without edges)
   std::string gap_source;          ///< "edges", "plan_width", "driver_width"
-  std::vector<SweepFrame> frames;  ///< one per planned pressure, in plan order
+  std::vector<SweepFrame> frames;  ///< one per planned pressure, in plan order (ramp: per point)
   double duration_s = 0.0;         ///< driver time
+  int captured_frames = 0;         ///< every frame captured after the rest frame
+  int unsettled_frames = 0;        ///< ramp: frames the deflection settle test refused
 };
 
 /// Runs the sensing sweep. The driver must be active and have a camera.
