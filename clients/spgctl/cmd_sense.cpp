@@ -16,6 +16,8 @@ struct SenseArgs {
   unsigned settle_timeout_ms = 0;
   unsigned frames = 0;
   std::string name;
+  bool ramp = false;
+  double ramp_rate_kpa_per_s = 0.0;
 };
 
 }  // namespace
@@ -38,6 +40,11 @@ void add_sense_commands(CLI::App& app, Context& ctx) {
   sense->add_option("--settle-timeout-ms", a->settle_timeout_ms, "settle at most (0: default)");
   sense->add_option("--frames", a->frames, "stereo frames averaged per step (0: default)");
   sense->add_option("--name", a->name, "label stored with the profile");
+  sense->add_flag("--ramp", a->ramp,
+                  "continuous ramp to the largest pressure, captured at the camera's rate, "
+                  "instead of settled steps");
+  sense->add_option("--ramp-rate", a->ramp_rate_kpa_per_s,
+                    "with --ramp: set-point ramp rate, kPa/s, up to 50 (0: default, 10)");
   sense->callback([&ctx, a] {
     v1::SenseStiffnessRequest request;
     for (double p : a->pressures) request.add_pressures_kpa(p);
@@ -49,6 +56,8 @@ void add_sense_commands(CLI::App& app, Context& ctx) {
     request.set_settle_timeout_ms(a->settle_timeout_ms);
     request.set_frames_per_step(a->frames);
     request.set_name(a->name);
+    request.set_mode(a->ramp ? v1::SENSE_MODE_RAMP : v1::SENSE_MODE_UNSPECIFIED);
+    request.set_ramp_rate_kpa_per_s(a->ramp_rate_kpa_per_s);
     const auto r = ctx.client().sense(request, ctx.progress());
     ctx.end_progress();
     ctx.print(r, [&] { print_profile(ctx.out, r.profile()); });

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -161,6 +162,60 @@ TEST_F(DomainTest, StopDuringASweepIsStoppedNotALeak) {
   const auto ops = storage_->list_operations({2, ""}).items;
   ASSERT_EQ(ops.size(), 2u);
   EXPECT_EQ(ops[0].name + " " + ops[0].status_code, "Stop OK");  // newest first
+  EXPECT_EQ(ops[1].name + " " + ops[1].status_code + " " + ops[1].reason,
+            "SenseStiffness ABORTED STOPPED");
+  EXPECT_DOUBLE_EQ(driver_->truth().commanded_kpa, 0.0);
+}
+
+TEST_F(DomainTest, RampSenseStoresADenseProfileInLessDriverTime) {
+  const int64_t t0 = driver_->now_ns();
+  const SenseOutcome steps = ctl_->sense(SenseCommand{}, {});
+  const double steps_s = static_cast<double>(driver_->now_ns() - t0) * 1e-9;
+  SenseCommand c;
+  c.mode = SenseMode::kRamp;
+  const int64_t t1 = driver_->now_ns();
+  const SenseOutcome ramp = ctl_->sense(c, {});
+  const double ramp_s = static_cast<double>(driver_->now_ns() - t1) * 1e-9;
+  EXPECT_EQ(steps.profile.profile.steps.size(), 11u);
+  EXPECT_EQ(ramp.profile.profile.steps.size(), 101u);      // 0..100 kPa in 1 kPa points
+  EXPECT_EQ(ramp.profile.classification.label, "medium");  // the mock holds the medium tube
+  EXPECT_LT(ramp_s, steps_s / 3.0);                        // the mock's simulated clock
+  EXPECT_EQ(last_op_status(), "SenseStiffness OK ");
+  EXPECT_DOUBLE_EQ(driver_->truth().commanded_kpa, 0.0);
+}
+
+TEST_F(DomainTest, RampRateIsCheckedBeforeAnythingMoves) {
+  const std::string before = snapshot();
+  for (double rate : {-1.0, std::nan(""), 50.5}) {
+    SenseCommand c;
+    c.mode = SenseMode::kRamp;
+    c.ramp_rate_kpa_per_s = rate;
+    const int64_t t0 = driver_->now_ns();
+    EXPECT_EQ(reason_of([&] { ctl_->sense(c, {}); }), "INVALID_PLAN") << rate;
+    EXPECT_EQ(driver_->now_ns(), t0);
+    EXPECT_EQ(last_op_status(), "SenseStiffness INVALID_ARGUMENT INVALID_PLAN");
+  }
+  EXPECT_EQ(snapshot(), before);
+  SenseCommand steps;  // the steps ignore the rate
+  steps.ramp_rate_kpa_per_s = -1.0;
+  steps.pressures_kpa = {0, 50, 100};
+  EXPECT_NO_THROW(ctl_->sense(steps, {}));
+}
+
+TEST_F(DomainTest, StopDuringARampIsStopped) {
+  const std::string before = snapshot();
+  int progress = 0;
+  std::string interrupted;
+  sink_.on_progress = [&] {
+    if (++progress == 40) interrupted = ctl_->stop({}).interrupted_operation;
+  };
+  SenseCommand c;
+  c.mode = SenseMode::kRamp;
+  EXPECT_EQ(reason_of([&] { ctl_->sense(c, {}); }), "STOPPED");
+  EXPECT_EQ(interrupted, "SenseStiffness");
+  EXPECT_EQ(snapshot(), before);
+  const auto ops = storage_->list_operations({2, ""}).items;
+  ASSERT_EQ(ops.size(), 2u);
   EXPECT_EQ(ops[1].name + " " + ops[1].status_code + " " + ops[1].reason,
             "SenseStiffness ABORTED STOPPED");
   EXPECT_DOUBLE_EQ(driver_->truth().commanded_kpa, 0.0);

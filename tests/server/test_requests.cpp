@@ -1,7 +1,8 @@
 // The request converters of server/api at their documented count limits (docs/api.md, "Limits"):
 // a rig grid of exactly 1000 values per axis converts; one more is refused naming the field.
 // (Over a channel the same refusal is checked in test_service_counts.cpp; a 1000-point rig run
-// itself would take minutes on the mock, so the at-limit case is checked here.)
+// itself would take minutes on the mock, so the at-limit case is checked here.) The sense mode
+// converts compatibly: a request without it is the step sweep.
 #include <gtest/gtest.h>
 
 #include <variant>
@@ -53,6 +54,22 @@ TEST(Requests, RigGridOneAboveTheLimitIsRefusedNamingTheAxis) {
   const int n = static_cast<int>(kMaxGridValues);
   EXPECT_EQ(field_of_refusal(rig_request(n + 1, 2)), "rig_grid.deflection_step_mm");
   EXPECT_EQ(field_of_refusal(rig_request(2, n + 1)), "rig_grid.pressure_step_kpa");
+}
+
+TEST(Requests, SenseModeDefaultsToStepsAndCarriesTheRampRate) {
+  v1::SenseStiffnessRequest r;
+  domain::SenseCommand c = to_command(r);  // a request of before the field: today's behaviour
+  EXPECT_EQ(c.mode, domain::SenseMode::kSteps);
+  EXPECT_FALSE(c.ramp_rate_kpa_per_s.has_value());
+  r.set_mode(v1::SENSE_MODE_STEPS);
+  EXPECT_EQ(to_command(r).mode, domain::SenseMode::kSteps);
+  r.set_mode(v1::SENSE_MODE_RAMP);
+  r.set_ramp_rate_kpa_per_s(12.5);
+  c = to_command(r);
+  EXPECT_EQ(c.mode, domain::SenseMode::kRamp);
+  EXPECT_EQ(c.ramp_rate_kpa_per_s, 12.5);
+  r.set_ramp_rate_kpa_per_s(-3.0);  // converted as given: the domain refuses it (INVALID_PLAN)
+  EXPECT_EQ(to_command(r).ramp_rate_kpa_per_s, -3.0);
 }
 
 }  // namespace

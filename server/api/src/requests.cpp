@@ -117,6 +117,8 @@ domain::SenseCommand to_command(const v1::SenseStiffnessRequest& r) {
                             ? DeflectionSource::kPerSide
                             : DeflectionSource::kSymmetric;
   c.name = bounded("name", r.name());
+  c.mode = r.mode() == v1::SENSE_MODE_RAMP ? domain::SenseMode::kRamp : domain::SenseMode::kSteps;
+  c.ramp_rate_kpa_per_s = nonzero(r.ramp_rate_kpa_per_s());
   return c;
 }
 

@@ -5,6 +5,7 @@
 #include "oplog.hpp"
 #include "spg/core/classify.hpp"
 #include "spg/domain/validate.hpp"
+#include "spg/procedures/ramp.hpp"
 #include "spg/procedures/sweep.hpp"
 
 namespace spg::domain {
@@ -61,6 +62,18 @@ int frames_per_step(const SenseCommand& command, const SensingDefaults& d) {
   return static_cast<int>(std::max<std::uint32_t>(1, frames));
 }
 
+/// The ramp of a kRamp command (to the largest sweep pressure); the rate is checked here so that
+/// bad input fails before anything moves.
+procedures::RampPlan ramp_plan(const SenseCommand& command, const std::vector<double>& pressures,
+                               const procedures::SettleRule& rule) {
+  procedures::RampPlan plan;
+  plan.end_kpa = pressures.back();
+  plan.settle = rule;
+  if (command.ramp_rate_kpa_per_s) plan.rate_kpa_per_s = *command.ramp_rate_kpa_per_s;
+  with_field("ramp_rate_kpa_per_s", [&] { procedures::check_ramp_plan(plan); });
+  return plan;
+}
+
 /// A sweep callback as progress: step k is 1-based (the rest frame is step 0, "done" is the
 /// last); "measured" carries the frame's deflection and the force note_frame just recorded.
 Progress sweep_progress(const procedures::SweepProgress& p, const std::string& op_id,
@@ -90,7 +103,9 @@ void Controller::note_frame(const procedures::SweepFrame& frame, const SpaModel&
   double force = drivers::kNaN;
   try {
     if (std::isfinite(d.symmetric_mm))
-      force = std::max(0.0, spa.force_n(d.symmetric_mm, frame.pressure_kpa));
+      force = std::max(0.0, spa.force_n(d.symmetric_mm, std::isfinite(frame.measured_pressure_kpa)
+                                                            ? frame.measured_pressure_kpa
+                                                            : frame.pressure_kpa));
   } catch (...) {
   }
   measurement_.set(d.left_mm, d.right_mm, force);
@@ -107,19 +122,23 @@ StiffnessProfile Controller::run_sensing(const SenseCommand& command, const Call
   if (!pipeline)
     throw FailedPrecondition("NO_CAMERA", "the driver has no usable stereo camera calibration");
 
-  const auto steps = static_cast<std::uint32_t>(plan.pressures_kpa.size());
+  const bool ramp = command.mode == SenseMode::kRamp;
+  procedures::RampPlan ramp_run;
+  if (ramp) ramp_run = ramp_plan(command, plan.pressures_kpa, plan.settle);
   const procedures::SweepResult sweep =
       owner_.perform("SenseStiffness", op.id, ctx.cancelled, [&](procedures::Motion& motion) {
-        return procedures::run_sweep(
-            motion, *pipeline, plan, [&](const procedures::SweepProgress& p) {
-              const auto k = static_cast<std::uint32_t>(std::max(0, p.step));
-              motion.set_progress(k, steps);
-              if (p.frame) note_frame(*p.frame, model.left);
-              if (ctx.progress) ctx.report(sweep_progress(p, op.id, steps, latest_measurement()));
-              if (sink_ && p.phase == "capture")
-                sink_->operation(OpEvent::kProgress, op.id, "SenseStiffness", ctx.peer, k + 1,
-                                 steps, "");
-            });
+        const auto on_progress = [&](const procedures::SweepProgress& p) {
+          const auto steps = static_cast<std::uint32_t>(p.steps);
+          const auto k = static_cast<std::uint32_t>(std::max(0, p.step));
+          motion.set_progress(k, steps);
+          if (p.frame) note_frame(*p.frame, model.left);
+          if (ctx.progress) ctx.report(sweep_progress(p, op.id, steps, latest_measurement()));
+          if (sink_ && (p.phase == "capture" || (ramp && p.phase == "measured")))
+            sink_->operation(OpEvent::kProgress, op.id, "SenseStiffness", ctx.peer, k + 1, steps,
+                             "");
+        };
+        return ramp ? procedures::run_ramp_sweep(motion, *pipeline, ramp_run, on_progress)
+                    : procedures::run_sweep(motion, *pipeline, plan, on_progress);
       });
   measurement_.clear();
   SensingOptions options;
@@ -133,6 +152,9 @@ SenseOutcome Controller::sense(const SenseCommand& command, const CallContext& c
     (void)sweep_pressures(command, settings_.safety);
     (void)settle_rule(command, settings_.sensing);
     (void)frames_per_step(command, settings_.sensing);
+    if (command.mode == SenseMode::kRamp)
+      (void)ramp_plan(command, sweep_pressures(command, settings_.safety),
+                      settle_rule(command, settings_.sensing));
     const StoredModel stored = storage_.active_model();
     const GripperModel model{stored.model, stored.model};
     StiffnessProfile profile;

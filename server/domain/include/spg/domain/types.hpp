@@ -71,6 +71,8 @@ struct FitOutcome {
 
 // ---- SenseStiffness ----
 
+enum class SenseMode { kSteps, kRamp };
+
 struct SenseCommand {
   std::vector<double> pressures_kpa;  ///< empty: 0, 10, ..., 100 kPa
   std::optional<std::uint32_t> settle_consecutive_reads;
@@ -80,6 +82,10 @@ struct SenseCommand {
   bool hold_between_steps = false;
   DeflectionSource deflection_source = DeflectionSource::kSymmetric;
   std::string name;
+  /// kSteps: the study's settled steps; kRamp: a continuous ramp from 0 kPa to the largest
+  /// pressure (docs/sensing.md, "Continuous-ramp sensing").
+  SenseMode mode = SenseMode::kSteps;
+  std::optional<double> ramp_rate_kpa_per_s;  ///< kRamp; empty: 10 kPa/s
 };
 
 struct SenseOutcome {
