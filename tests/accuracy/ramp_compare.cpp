@@ -2,6 +2,7 @@
 #include "ramp_compare.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "spg/procedures/motion.hpp"
@@ -23,7 +24,10 @@ ModeRun sense_mode(const Tube& tube, unsigned seed, const procedures::RampPlan* 
       });
   ModeRun out;
   const GripperModel model{default_srt_m3064_model(), default_srt_m3064_model()};
+  const auto t0 = std::chrono::steady_clock::now();
   out.profile = sense_stiffness(sweep.input, model);
+  out.sense_wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   out.duration_s = sweep.duration_s;
   out.points = static_cast<int>(sweep.input.samples.size());
   out.frames = sweep.captured_frames;

@@ -12,10 +12,11 @@ namespace spg::accuracy {
 
 struct ModeRun {
   StiffnessProfile profile;
-  double duration_s = 0.0;  ///< driver (simulated) clock, rest frame to vent
-  int points = 0;           ///< samples handed to sensing
-  int accepted = 0;         ///< of them accepted by the method (in contact, in model)
-  int frames = 0;           ///< frames captured after the rest frame
+  double duration_s = 0.0;     ///< driver (simulated) clock, rest frame to vent
+  int points = 0;              ///< samples handed to sensing
+  int accepted = 0;            ///< of them accepted by the method (in contact, in model)
+  int frames = 0;              ///< frames captured after the rest frame
+  double sense_wall_ms = 0.0;  ///< wall-clock time of sense_stiffness (for the bench only)
 };
 
 /// One seeded run of a tube: the study's step sweep (ramp == nullptr) or the ramp.
