@@ -144,6 +144,17 @@ TEST_F(ServiceTest, BadSweepRequestsMoveNothingAndStoreNothing) {
   dup.add_pressures_kpa(20);
   dup.add_pressures_kpa(10);
   refuse(dup, StatusCode::INVALID_ARGUMENT, "DUPLICATE_PRESSURE");
+  for (double rate : {-1.0, kNaN, 50.5}) {  // a ramp's rate: (0, 50] kPa/s, 0 the default
+    v1::SenseStiffnessRequest ramp;
+    ramp.set_mode(v1::SENSE_MODE_RAMP);
+    ramp.set_ramp_rate_kpa_per_s(rate);
+    v1::SenseStiffnessResponse r;
+    auto c = ctx();
+    EXPECT_EQ(stub_->SenseStiffness(c.get(), ramp, &r).error_code(), StatusCode::INVALID_ARGUMENT)
+        << rate;
+    EXPECT_EQ(detail_of(*c).reason(), "INVALID_PLAN");
+    EXPECT_EQ(detail_of(*c).field(), "ramp_rate_kpa_per_s");
+  }
 
   v1::ListProfilesResponse profiles;
   auto c = ctx();
