@@ -81,10 +81,15 @@ class Client:
     # ---- motions ----
     def sense(self, pressures_kpa: Iterable[float] = (), name: str = "", per_side: bool = False,
               hold_between_steps: bool = False,
-              progress: Optional[ProgressFn] = None) -> gripper_pb2.SenseStiffnessResponse:
+              progress: Optional[ProgressFn] = None, ramp: bool = False,
+              ramp_rate_kpa_per_s: float = 0.0) -> gripper_pb2.SenseStiffnessResponse:
+        """ramp: a continuous ramp to the largest pressure (docs/sensing.md) at
+        ramp_rate_kpa_per_s (0: the server's default, 10 kPa/s) instead of settled steps."""
         request = gripper_pb2.SenseStiffnessRequest(
             pressures_kpa=list(pressures_kpa), name=name, hold_between_steps=hold_between_steps,
-            deflection_source=(gripper_pb2.DEFLECTION_SOURCE_PER_SIDE if per_side else 0))
+            deflection_source=(gripper_pb2.DEFLECTION_SOURCE_PER_SIDE if per_side else 0),
+            mode=(gripper_pb2.SENSE_MODE_RAMP if ramp else 0),
+            ramp_rate_kpa_per_s=ramp_rate_kpa_per_s)
         if progress:
             return self._follow("SenseStiffnessStream", request, progress)
         return self._call("SenseStiffness", request)
