@@ -2,7 +2,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <limits>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "spg/core/error.hpp"
 #include "spg/core/spa_model.hpp"
@@ -47,30 +50,102 @@ LineFit fit_line(const std::vector<CalibrationPoint>& pts) {
   return f;
 }
 
-/// Largest externally studentized residual; index and value (0 if not computable).
-std::pair<std::size_t, double> max_studentized(const std::vector<CalibrationPoint>& pts,
-                                               const LineFit& f) {
+/// Leverage of a point at deflection d: h = x^T (X^T X)^-1 x, x = [d 1].
+double leverage(const LineFit& f, double d) {
+  const Eigen::Vector2d xi(d, 1.0);
+  return xi.dot(f.xtx_inv * xi);
+}
+
+/// Externally studentized residual of point i; false if its leverage is 1 (not computable).
+bool studentized(const LineFit& f, double d, double e, double n, double& t) {
+  const double h = leverage(f, d);
+  if (h >= 1.0 - 1e-12) {
+    return false;
+  }
+  const double s2 = (f.sse - e * e / (1.0 - h)) / (n - 3.0);
+  t = 0.0;
+  if (s2 > 1e-24) {
+    t = std::fabs(e) / std::sqrt(s2 * (1.0 - h));
+  } else if (std::fabs(e) > 1e-12) {
+    t = std::numeric_limits<double>::infinity();  // all others on one line exactly
+  }
+  return true;
+}
+
+/// Largest externally studentized residual, first index of the largest; (0, 0) if none is
+/// computable. The definition: every point evaluated, in order.
+std::pair<std::size_t, double> max_studentized_exact(const std::vector<CalibrationPoint>& pts,
+                                                     const LineFit& f) {
   const double n = static_cast<double>(pts.size());
   std::pair<std::size_t, double> best{0, 0.0};
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const Eigen::Vector2d xi(pts[i].deflection_mm, 1.0);
-    const double h = xi.dot(f.xtx_inv * xi);
-    if (h >= 1.0 - 1e-12) {
-      continue;
-    }
-    const double e = f.residual(static_cast<Eigen::Index>(i));
-    const double s2 = (f.sse - e * e / (1.0 - h)) / (n - 3.0);
     double t = 0.0;
-    if (s2 > 1e-24) {
-      t = std::fabs(e) / std::sqrt(s2 * (1.0 - h));
-    } else if (std::fabs(e) > 1e-12) {
-      t = std::numeric_limits<double>::infinity();  // all others on one line exactly
-    }
-    if (t > best.second) {
+    if (studentized(f, pts[i].deflection_mm, f.residual(static_cast<Eigen::Index>(i)), n, t) &&
+        t > best.second) {
       best = {i, t};
     }
   }
   return best;
+}
+
+/// The same result as max_studentized_exact with one division and square root per candidate
+/// instead of per point (issue 15). With s^2_(i) = (SSE - r_i) / (n - 3), r_i = e_i^2 / (1 - h_i),
+/// t_i^2 = (n - 3) r_i / (SSE - r_i) rises with r_i, so only the points whose r_i is within a
+/// relative 1e-8 of the largest (found by cross-multiplying, no division) can hold the largest
+/// t; those are evaluated exactly, in order. The margin is far above the rounding of either
+/// computation as long as no point carries nearly all of the SSE (1e-4 of it is left), every
+/// leverage is below 0.5, (X^T X)^-1 is not huge and the variance is not near 0; otherwise (small
+/// or degenerate tables) every point is evaluated.
+std::pair<std::size_t, double> max_studentized(const std::vector<CalibrationPoint>& pts,
+                                               const LineFit& f) {
+  // Leverage as a quadratic in d for the screening (the exact evaluation uses leverage()); its
+  // rounding is bounded by the size of the terms, checked below.
+  const double qa = f.xtx_inv(0, 0), qb = f.xtx_inv(0, 1) + f.xtx_inv(1, 0), qc = f.xtx_inv(1, 1);
+  const double dmax = SpaModel::kMaxDeflectionMm;
+  if (!(std::fabs(qa) * dmax * dmax + std::fabs(qb) * dmax + std::fabs(qc) < 1e4)) {
+    return max_studentized_exact(pts, f);
+  }
+  const auto q_of = [&](double d) { return 1.0 - ((qa * d + qb) * d + qc); };
+  const double* e = f.residual.data();
+  double best_num = 0.0;  // the largest r = num / den so far
+  double best_den = 1.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double q = q_of(pts[i].deflection_mm);
+    if (!(q > 0.5)) {
+      return max_studentized_exact(pts, f);
+    }
+    const double num = e[i] * e[i];
+    if (num * best_den > best_num * q) {
+      best_num = num;
+      best_den = q;
+    }
+  }
+  const double n = static_cast<double>(pts.size());
+  const double r_max = best_num / best_den;
+  if (!(r_max > 0.0) || !(f.sse - r_max > 1e-4 * f.sse) || !((f.sse - r_max) / (n - 3.0) > 1e-20)) {
+    return max_studentized_exact(pts, f);
+  }
+  const double floor_num = (1.0 - 1e-8) * best_num;
+  std::pair<std::size_t, double> best{0, 0.0};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    double t = 0.0;
+    if (e[i] * e[i] * best_den >= floor_num * q_of(pts[i].deflection_mm) &&
+        studentized(f, pts[i].deflection_mm, e[i], n, t) && t > best.second) {
+      best = {i, t};
+    }
+  }
+  return best;
+}
+
+/// Whether the points other than `skip` have at least two distinct deflections.
+bool distinct_without(const std::vector<CalibrationPoint>& v, std::size_t skip) {
+  const std::size_t first = skip == 0 ? 1 : 0;
+  for (std::size_t i = first + 1; i < v.size(); ++i) {
+    if (i != skip && v[i].deflection_mm != v[first].deflection_mm) {
+      return true;
+    }
+  }
+  return false;
 }
 
 SpaLine fit_pressure(double pressure, std::vector<CalibrationPoint> pts, const FitOptions& opt,
@@ -109,19 +184,16 @@ SpaLine fit_pressure(double pressure, std::vector<CalibrationPoint> pts, const F
                                 " kPa): the table is not linear there or outlier_t is too small");
     }
     ++outliers;
-    auto rest = pts;
-    rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(idx));
-    if (!distinct(rest)) {
+    if (!distinct_without(pts, idx)) {
       break;
     }
-    const Eigen::Vector2d xi(pts[idx].deflection_mm, 1.0);
     RejectedPoint r{pts[idx], "OUTLIER",
                     "externally studentized residual " + num(std::round(t * 100) / 100) + " > " +
                         num(opt.outlier_t) + " (residual " +
                         num(std::round(f.residual(static_cast<Eigen::Index>(idx)) * 1e4) / 1e4) +
                         " N from the line through the other points)"};
-    rejected.push_back(r);
-    pts = std::move(rest);
+    rejected.push_back(std::move(r));
+    pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(idx));
     f = fit_line(pts);
   }
   const double n = static_cast<double>(pts.size());
@@ -191,7 +263,9 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
     return a.force_n < b.force_n;
   });
   FitResult result;
-  std::map<double, std::vector<CalibrationPoint>> by_pressure;
+  // The groups of equal pressure are contiguous in the canonical order; one group per distinct
+  // pressure (also one whose rows are all duplicates or without contact: it fails as too few).
+  std::vector<std::pair<double, std::vector<CalibrationPoint>>> by_pressure;
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     const auto& p = sorted[i];
     if (i > 0 && p.pressure_kpa == sorted[i - 1].pressure_kpa &&
@@ -199,7 +273,10 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
       result.rejected.push_back({p, "DUPLICATE", "identical to the previous row; used once"});
       continue;
     }
-    auto& group = by_pressure[p.pressure_kpa];
+    if (by_pressure.empty() || by_pressure.back().first != p.pressure_kpa) {
+      by_pressure.emplace_back(p.pressure_kpa, std::vector<CalibrationPoint>{});
+    }
+    auto& group = by_pressure.back().second;
     if (p.force_n == 0.0) {
       result.rejected.push_back({p, "NO_CONTACT",
                                  "force 0: the actuator does not reach the load cell (outside the "
@@ -215,6 +292,7 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
                                                     std::to_string(kMaxCalibrationPressures));
   }
   std::vector<SpaLine> lines;
+  lines.reserve(by_pressure.size());
   std::size_t outliers = 0;
   for (auto& [pressure, group] : by_pressure) {
     lines.push_back(fit_pressure(pressure, std::move(group), options, result.rejected, outliers));
@@ -231,12 +309,16 @@ FitResult fit_spa_model(const std::vector<CalibrationPoint>& points, const FitOp
 }
 
 std::vector<CalibrationPoint> parse_calibration_csv(const std::string& text) {
-  const auto lines = detail::content_lines(text, "the calibration table", kMaxCalibrationTextBytes);
+  // Views into `text`: no string per line or field (issue 15); the checks and their order are
+  // those of the other text formats (content lines first, then the row count, then each row).
+  const auto lines =
+      detail::content_line_views(text, "the calibration table", kMaxCalibrationTextBytes);
   if (lines.empty()) {
     throw InvalidArgument("EMPTY_TABLE", "the calibration text has no header");
   }
   detail::check_count(lines.size() - 1, kMaxCalibrationRows, "the calibration table", "rows");
-  const auto header = detail::split_fields(lines[0].text);
+  std::vector<std::string_view> header;
+  detail::split_field_views(lines[0].text, header);
   int col_d = -1, col_p = -1, col_f = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "delta_s_mm") {
@@ -254,8 +336,10 @@ std::vector<CalibrationPoint> parse_calibration_csv(const std::string& text) {
                                             ": header must name delta_s_mm, pressure_kpa, force_n");
   }
   std::vector<CalibrationPoint> out;
+  out.reserve(lines.size() - 1);
+  std::vector<std::string_view> f;
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto f = detail::split_fields(lines[i].text);
+    detail::split_field_views(lines[i].text, f);
     if (f.size() != header.size()) {
       throw InvalidArgument("PARSE_ERROR", "line " + std::to_string(lines[i].number) +
                                                ": expected " + std::to_string(header.size()) +

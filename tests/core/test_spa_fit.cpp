@@ -140,6 +140,68 @@ TEST(SpaFit, UnsortedInputGivesIdenticalResult) {
   }
 }
 
+// The outlier search on a large table (the fit screens the points before evaluating the
+// studentized residual exactly, issue 15) rejects the same points, in the same order, as the
+// definition evaluated independently: for every point, the line through all the others by
+// closed-form sums, and the point's prediction error over its standard error.
+TEST(SpaFit, LargeTableOutliersMatchLeaveOneOutDefinition) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> defl(0.0, 10.0);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<CalibrationPoint> pts;
+  for (int i = 0; i < 3000; ++i) {
+    const double d = defl(rng);
+    // A clamped tail beyond 9 mm (the line would go negative) and 30 planted outliers of
+    // growing size, some of them near the rule's threshold.
+    double f = std::max(0.001, 0.45 - 0.05 * d + noise(rng));
+    if (i % 100 == 17) f += 0.06 + 0.004 * (i / 100);
+    pts.push_back({d, 100.0, f});
+  }
+  const FitResult r = fit_spa_model(pts);
+  // The definition, with the rule of FitOptions (outlier_t 4, at least 3 points left).
+  std::vector<CalibrationPoint> left = pts;
+  std::vector<CalibrationPoint> expected;
+  while (left.size() > 3) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    for (const auto& p : left) {
+      sx += p.deflection_mm, sy += p.force_n, sxx += p.deflection_mm * p.deflection_mm;
+      sxy += p.deflection_mm * p.force_n, syy += p.force_n * p.force_n;
+    }
+    std::size_t worst = 0;
+    double worst_t = 0.0;
+    for (std::size_t i = 0; i < left.size(); ++i) {
+      const double x = left[i].deflection_mm, y = left[i].force_n;
+      const double n = static_cast<double>(left.size()) - 1.0;
+      const double mx = (sx - x) / n, my = (sy - y) / n;
+      const double cxx = (sxx - x * x) - n * mx * mx, cxy = (sxy - x * y) - n * mx * my;
+      const double cyy = (syy - y * y) - n * my * my;
+      const double a = cxy / cxx, b = my - a * mx;
+      const double s2 = (cyy - a * cxy) / (n - 2.0);
+      const double se = std::sqrt(s2 * (1.0 + 1.0 / n + (x - mx) * (x - mx) / cxx));
+      const double t = std::fabs(y - (a * x + b)) / se;
+      if (t > worst_t) {
+        worst_t = t;
+        worst = i;
+      }
+    }
+    if (!(worst_t > 4.0)) break;
+    expected.push_back(left[worst]);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(worst));
+  }
+  std::vector<CalibrationPoint> got;
+  for (const auto& p : r.rejected) {
+    if (p.reason == "OUTLIER") got.push_back(p.point);
+  }
+  ASSERT_GE(expected.size(), 20u);  // most of the planted ones
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].deflection_mm, expected[i].deflection_mm) << i;
+    EXPECT_EQ(got[i].force_n, expected[i].force_n) << i;
+  }
+  ASSERT_EQ(r.model.lines().size(), 1u);
+  EXPECT_EQ(r.model.lines()[0].points_used, static_cast<int>(left.size()));
+}
+
 TEST(SpaFit, DuplicateRowsAreReportedAndUsedOnce) {
   std::vector<CalibrationPoint> pts = {
       {0, 20, 2.1}, {1, 20, 1.4}, {2, 20, 0.9}, {3, 20, 0.6}, {1, 20, 1.4}};
