@@ -1,6 +1,8 @@
 // The DDS publisher of spgd: four writers on one participant (eight with the ROS 2-shaped topics)
 // and the state thread. Each state sample goes out twice: GripperState and GripperState2 (the
-// same sample with the lease, issue 12), with the same sequence number.
+// same sample with the lease, issue 12), with the same sequence number, each only to a topic
+// with a matched reader (issue 15: a best-effort volatile sample nobody reads is dropped by DDS
+// anyway; the sample is still taken and numbered every period).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -35,6 +37,10 @@ using dds::state_qos;
 struct Publisher::Impl {
   TelemetryConfig config;
   std::function<StateSample()> source;
+  // Matched readers of the state writers, kept by their publication-matched listeners (declared
+  // before the entities, so that they outlive them).
+  std::atomic<uint32_t> state_readers{0}, state_v2_readers{0};
+  std::atomic<uint32_t> ros_state_readers{0}, ros_state_v2_readers{0};
   DdsParticipant dds;  // deleted last (declared first)
   DdsEntity state_topic, event_topic, profile_topic;
   DdsEntity state_writer, event_writer, profile_writer;
@@ -68,15 +74,31 @@ struct Publisher::Impl {
 
 namespace {
 
+void on_publication_matched(dds_entity_t /*writer*/, const dds_publication_matched_status_t status,
+                            void* arg) {
+  static_cast<std::atomic<uint32_t>*>(arg)->store(status.current_count, std::memory_order_relaxed);
+}
+
+/// `readers`, if set, follows the writer's matched-reader count (a listener; it must outlive
+/// the writer).
 bool make_writer(dds_entity_t pp, const dds_topic_descriptor_t* desc, const char* name,
-                 const DdsQos& qos, DdsEntity* topic, DdsEntity* writer, std::string* error) {
+                 const DdsQos& qos, DdsEntity* topic, DdsEntity* writer, std::string* error,
+                 std::atomic<uint32_t>* readers = nullptr) {
   const dds_entity_t t = dds_create_topic(pp, desc, name, qos.get(), nullptr);
   if (t < 0) {
     *error = dds_error((std::string("DDS topic ") + name).c_str(), t);
     return false;
   }
   *topic = DdsEntity(t);
-  const dds_entity_t w = dds_create_writer(pp, t, qos.get(), nullptr);
+  dds_listener_t* listener = nullptr;
+  if (readers != nullptr) {
+    listener = dds_create_listener(readers);
+    dds_lset_publication_matched(listener, on_publication_matched);
+  }
+  const dds_entity_t w = dds_create_writer(pp, t, qos.get(), listener);
+  if (listener != nullptr) {
+    dds_delete_listener(listener);  // the writer keeps a copy
+  }
   if (w < 0) {
     *error = dds_error((std::string("DDS writer on ") + name).c_str(), w);
     return false;
@@ -116,30 +138,45 @@ void Publisher::Impl::publish_state_once() {
     source_errors.fetch_add(1);
     return;
   }
+  // Only to the topics somebody reads; the project's clients read v2, written first.
+  const auto wanted = [](const std::atomic<uint32_t>& readers) {
+    return readers.load(std::memory_order_relaxed) > 0;
+  };
+  const bool v1 = wanted(state_readers), v2 = wanted(state_v2_readers);
+  const bool ros1 = ros_state_writer.valid() && wanted(ros_state_readers);
+  const bool ros2 = ros_state_v2_writer.valid() && wanted(ros_state_v2_readers);
   spg_dds_GripperState out{};
   to_dds(sample, config.gripper_id, state_seq.fetch_add(1) + 1, &out);
-  const dds_return_t rc = dds_write(state_writer.get(), &out);
-  if (rc < 0) {
-    fail(dds_error("state write", rc));
+  if (v2 || ros2) {
+    spg_dds_GripperState2 out2{};
+    to_dds(out, sample.lease, &out2);
+    if (v2) {
+      const dds_return_t rc = dds_write(state_v2_writer.get(), &out2);
+      if (rc < 0) {
+        fail(dds_error("state v2 write", rc));
+      }
+    }
+    if (ros2) {
+      spg_msgs_msg_dds__GripperState2_ ros{};
+      to_ros(out2, &ros);
+      const dds_return_t rc = dds_write(ros_state_v2_writer.get(), &ros);
+      if (rc < 0) {
+        fail(dds_error("ROS 2 state v2 write", rc));
+      }
+    }
   }
-  spg_dds_GripperState2 out2{};
-  to_dds(out, sample.lease, &out2);
-  const dds_return_t rc2 = dds_write(state_v2_writer.get(), &out2);
-  if (rc2 < 0) {
-    fail(dds_error("state v2 write", rc2));
+  if (v1) {
+    const dds_return_t rc = dds_write(state_writer.get(), &out);
+    if (rc < 0) {
+      fail(dds_error("state write", rc));
+    }
   }
-  if (ros_state_writer.valid()) {
+  if (ros1) {
     spg_msgs_msg_dds__GripperState_ ros{};
     to_ros(out, &ros);
-    const dds_return_t rrc = dds_write(ros_state_writer.get(), &ros);
-    if (rrc < 0) {
-      fail(dds_error("ROS 2 state write", rrc));
-    }
-    spg_msgs_msg_dds__GripperState2_ ros2{};
-    to_ros(out2, &ros2);
-    const dds_return_t rrc2 = dds_write(ros_state_v2_writer.get(), &ros2);
-    if (rrc2 < 0) {
-      fail(dds_error("ROS 2 state v2 write", rrc2));
+    const dds_return_t rc = dds_write(ros_state_writer.get(), &ros);
+    if (rc < 0) {
+      fail(dds_error("ROS 2 state write", rc));
     }
   }
 }
@@ -208,9 +245,10 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
     const dds_entity_t pp = impl->dds.participant.get();
     const auto depth = static_cast<int32_t>(config.event_history);
     if (!make_writer(pp, &spg_dds_GripperState_desc, kStateTopic, state_qos(1), &impl->state_topic,
-                     &impl->state_writer, &err) ||
+                     &impl->state_writer, &err, &impl->state_readers) ||
         !make_writer(pp, &spg_dds_GripperState2_desc, kStateV2Topic, state_qos(1),
-                     &impl->state_v2_topic, &impl->state_v2_writer, &err) ||
+                     &impl->state_v2_topic, &impl->state_v2_writer, &err,
+                     &impl->state_v2_readers) ||
         !make_writer(pp, &spg_dds_OperationEvent_desc, kEventTopic, durable_qos(depth),
                      &impl->event_topic, &impl->event_writer, &err) ||
         !make_writer(pp, &spg_dds_StiffnessProfile_desc, kProfileTopic, durable_qos(1),
@@ -219,9 +257,11 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
     }
     if (config.ros2 &&
         (!make_writer(pp, &spg_msgs_msg_dds__GripperState__desc, kRosStateTopic, state_qos(1),
-                      &impl->ros_state_topic, &impl->ros_state_writer, &err) ||
+                      &impl->ros_state_topic, &impl->ros_state_writer, &err,
+                      &impl->ros_state_readers) ||
          !make_writer(pp, &spg_msgs_msg_dds__GripperState2__desc, kRosStateV2Topic, state_qos(1),
-                      &impl->ros_state_v2_topic, &impl->ros_state_v2_writer, &err) ||
+                      &impl->ros_state_v2_topic, &impl->ros_state_v2_writer, &err,
+                      &impl->ros_state_v2_readers) ||
          !make_writer(pp, &spg_msgs_msg_dds__OperationEvent__desc, kRosEventTopic,
                       durable_qos(depth), &impl->ros_event_topic, &impl->ros_event_writer, &err) ||
          !make_writer(pp, &spg_msgs_msg_dds__StiffnessProfile__desc, kRosProfileTopic,

@@ -98,6 +98,8 @@ struct TelemetryConfig {
 struct Stats {
   bool enabled = false;
   bool running = false;  ///< state thread active
+  /// State samples taken and numbered (one a period). Each goes to the state topics (v1, v2,
+  /// ROS 2) that have a matched reader; a topic without one is not written (issue 15).
   uint64_t states_published = 0;
   uint64_t events_published = 0;
   uint64_t profiles_published = 0;
