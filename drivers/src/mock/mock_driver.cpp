@@ -142,6 +142,7 @@ Status MockDriver::do_configure() {
   std::lock_guard<std::mutex> lock(impl_->m);
   Impl& s = *impl_;
   const MockConfig& c = s.cfg;
+  s.step_memo[0] = s.step_memo[1] = {};  // what the solve depends on is (re)set below
   try {
     if (!c.model_file.empty()) {
       std::string text;

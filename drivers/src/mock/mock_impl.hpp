@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <random>
 
@@ -95,13 +96,39 @@ struct MockDriver::Impl {
       }
       if (has_history()) {
         for (bool left : {true, false}) {
-          const MockSideTruth st = side(left, pressure, true);
-          mock::ObjectLaw::advance(left ? left_state : right_state, st.deformation_mm, dt,
+          mock::ObjectLaw::advance(left ? left_state : right_state, step_deformation(left), dt,
                                    dynamics);
         }
       }
     }
     sim_s = std::max(sim_s, now);
+  }
+  /// The last equilibrium of each side in advance(): the solve is a pure function of the
+  /// pressure, the rig's position and the object's history (the rest is set by configure(),
+  /// which clears it), so an unchanged input gives the stored result bit for bit. An idle
+  /// gripper read at 1 kHz (telemetry) solved both sides on every read (issue 15).
+  struct StepMemo {
+    bool valid = false;
+    uint64_t pressure = 0, blocked = 0, peak = 0, lag = 0;  ///< the inputs' bits
+    double deformation_mm = 0.0;
+  };
+  StepMemo step_memo[2];
+  static uint64_t bits(double v) {
+    uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  }
+  double step_deformation(bool left) {
+    const mock::ObjectState& st = left ? left_state : right_state;
+    const double blocked = cfg.rig && left == rig_left() ? rig_pos : kNaN;
+    StepMemo& memo = step_memo[left ? 0 : 1];
+    if (memo.valid && memo.pressure == bits(pressure) && memo.blocked == bits(blocked) &&
+        memo.peak == bits(st.peak_mm) && memo.lag == bits(st.lag_mm)) {
+      return memo.deformation_mm;
+    }
+    const double x = side(left, pressure, true).deformation_mm;
+    memo = {true, bits(pressure), bits(blocked), bits(st.peak_mm), bits(st.lag_mm), x};
+    return x;
   }
   double read_sensor() {
     if (stuck) {
