@@ -154,7 +154,8 @@ TEST(SpaFit, LargeTableOutliersMatchLeaveOneOutDefinition) {
     // A clamped tail beyond 9 mm (the line would go negative) and 30 planted outliers of
     // growing size, some of them near the rule's threshold.
     double f = std::max(0.001, 0.45 - 0.05 * d + noise(rng));
-    if (i % 100 == 17) f += 0.06 + 0.004 * (i / 100);
+    const int planted = i / 100;  // 0..29
+    if (i % 100 == 17) f += 0.06 + 0.004 * planted;
     pts.push_back({d, 100.0, f});
   }
   const FitResult r = fit_spa_model(pts);
