@@ -115,4 +115,23 @@ void rest_and_gaps(Motion& motion, const vision::StereoPipeline& pipeline, const
   }
 }
 
+SweepSample measured_sample(SweepFrame& frame, const vision::DeflectionEstimator& estimator,
+                            double pressure_kpa) {
+  SweepSample sample;
+  sample.pressure_kpa = pressure_kpa;
+  frame.valid = frame.measurement.valid;
+  frame.reason = frame.measurement.reason;
+  frame.detail = frame.measurement.detail;
+  if (frame.valid) {
+    frame.deflection = estimator.measure(frame.measurement);
+    sample.left_deflection_mm = frame.deflection.left_mm;
+    sample.right_deflection_mm = frame.deflection.right_mm;
+    sample.symmetric_deflection_mm = frame.deflection.symmetric_mm;
+  } else {
+    sample.valid = false;
+    sample.reason = frame.reason;
+  }
+  return sample;
+}
+
 }  // namespace spg::procedures::detail

@@ -8,6 +8,7 @@
 #include "spg/procedures/motion.hpp"
 #include "spg/procedures/settle.hpp"
 #include "spg/procedures/sweep.hpp"
+#include "spg/vision/deflection.hpp"
 #include "spg/vision/pipeline.hpp"
 
 namespace spg::procedures::detail {
@@ -28,6 +29,11 @@ vision::FrameMeasurement capture_measure(drivers::Driver& driver,
                                          const vision::StereoPipeline& pipeline, int n,
                                          double pressure_kpa, int64_t& stamp_ns,
                                          double& frame_pressure_kpa);
+
+/// Takes the frame's measurement as measured: its validity and rejection, its deflection
+/// against the rest frame when valid; returns the sensing sample at `pressure_kpa`.
+SweepSample measured_sample(SweepFrame& frame, const vision::DeflectionEstimator& estimator,
+                            double pressure_kpa);
 
 /// Settles at 0 kPa, captures the (averaged) rest frame into out.rest and sets out.gaps,
 /// out.gap_source and the input's gaps and width (plan width, else the driver's hint, else the

@@ -214,20 +214,8 @@ class Ramp {
     frame.stamp_ns = b.stamp_ns;
     frame.frames = b.frames;
     frame.measurement = b.valid.empty() ? b.last : detail::average_valid(pipeline_, b.valid);
-    frame.valid = frame.measurement.valid;
-    frame.reason = frame.measurement.reason;
-    frame.detail = frame.measurement.detail;
-    SweepSample sample;
-    sample.pressure_kpa = frame.measured_pressure_kpa;
-    if (frame.valid) {
-      frame.deflection = estimator.measure(frame.measurement);
-      sample.left_deflection_mm = frame.deflection.left_mm;
-      sample.right_deflection_mm = frame.deflection.right_mm;
-      sample.symmetric_deflection_mm = frame.deflection.symmetric_mm;
-    } else {
-      sample.valid = false;
-      sample.reason = frame.reason;
-    }
+    const SweepSample sample =
+        detail::measured_sample(frame, estimator, frame.measured_pressure_kpa);
     report(static_cast<int>(out_.frames.size()), frame.measured_pressure_kpa, "measured", &frame);
     out_.input.samples.push_back(sample);
     out_.frames.push_back(std::move(frame));

@@ -60,20 +60,7 @@ SweepResult sweep_body(Motion& motion, const vision::StereoPipeline& pipeline,
     hold_check(driver, p, plan.settle, frame_p);
     out.captured_frames += plan.frames_per_step;
     frame.frames = plan.frames_per_step;
-    SweepSample sample;
-    sample.pressure_kpa = p;
-    frame.valid = frame.measurement.valid;
-    frame.reason = frame.measurement.reason;
-    frame.detail = frame.measurement.detail;
-    if (frame.valid) {
-      frame.deflection = estimator.measure(frame.measurement);
-      sample.left_deflection_mm = frame.deflection.left_mm;
-      sample.right_deflection_mm = frame.deflection.right_mm;
-      sample.symmetric_deflection_mm = frame.deflection.symmetric_mm;
-    } else {
-      sample.valid = false;
-      sample.reason = frame.reason;
-    }
+    const SweepSample sample = detail::measured_sample(frame, estimator, p);
     if (progress) {
       SweepProgress measured{i, steps, p, "measured"};
       measured.frame = &frame;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <thread>
 
+#include "mock_setup.hpp"
 #include "spg/core/sensing.hpp"
 #include "spg/drivers/mock.hpp"
 #include "spg/procedures/grasp_loop.hpp"
@@ -24,26 +25,9 @@ using drivers::MockDriver;
 namespace {
 
 std::unique_ptr<MockDriver> active_mock(double time_scale = 50.0) {
-  MockConfig c;
-  c.time_scale = time_scale;
-  c.clock = drivers::MockClockMode::kStepped;
-  c.seed = 3;
-  auto d = std::make_unique<MockDriver>(c);
-  EXPECT_TRUE(d->configure().ok);
-  EXPECT_TRUE(d->activate().ok);
-  return d;
+  return test::active_mock(time_scale, 3);
 }
-
-/// The reason of the spg::Error that body throws ("NO_ERROR" if none).
-template <class F>
-std::string reason_of(F&& body) {
-  try {
-    body();
-  } catch (const spg::Error& e) {
-    return e.reason();
-  }
-  return "NO_ERROR";
-}
+using test::reason_of;
 
 /// The pressure the regulator was last commanded, and that the owner reports.
 void expect_vented(const MockDriver& d, const ActuationOwner& owner) {

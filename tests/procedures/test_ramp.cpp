@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mock_setup.hpp"
 #include "spg/drivers/mock.hpp"
 #include "spg/procedures/motion.hpp"
 #include "spg/procedures/ramp.hpp"
@@ -18,26 +19,8 @@ using drivers::MockDriver;
 
 namespace {
 
-std::unique_ptr<MockDriver> active_mock() {
-  MockConfig c;
-  c.time_scale = 1e4;
-  c.clock = drivers::MockClockMode::kStepped;
-  c.seed = 5;
-  auto d = std::make_unique<MockDriver>(c);
-  EXPECT_TRUE(d->configure().ok);
-  EXPECT_TRUE(d->activate().ok);
-  return d;
-}
-
-template <class F>
-std::string reason_of(F&& body) {
-  try {
-    body();
-  } catch (const spg::Error& e) {
-    return e.reason();
-  }
-  return "NO_ERROR";
-}
+std::unique_ptr<MockDriver> active_mock() { return test::active_mock(1e4, 5); }
+using test::reason_of;
 
 }  // namespace
 
