@@ -167,15 +167,25 @@ async def serve_tcp(device, port, address_file, control, state, response_manipul
         server.close()
 
 
-async def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_tcp_args(ap):
+    """The TCP server's options (serve_tcp): port (0: any) and the file its address goes to."""
     ap.add_argument("--port", type=int, default=0)
     ap.add_argument("--address-file", required=True)
+
+
+def add_regulator_args(ap):
+    """The regulator's options, whatever its line: control and state files, and its physics."""
     ap.add_argument("--control", required=True)
     ap.add_argument("--state", required=True)
     ap.add_argument("--tau", type=float, default=0.3)
     ap.add_argument("--noise", type=float, default=0.05)
     ap.add_argument("--seed", type=int, default=1)
+
+
+async def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_tcp_args(ap)
+    add_regulator_args(ap)
     args = ap.parse_args()
 
     device = Regulator(args.tau, args.noise, args.seed)

@@ -34,7 +34,7 @@ import struct
 import time
 
 from pymodbus.interfaces import IModbusSlaveContext
-from modbus_regulator_sim import serve_tcp  # this folder: the same TCP serving loop
+from modbus_regulator_sim import add_tcp_args, serve_tcp  # this folder: the same TCP loop
 
 
 class Finger:
@@ -134,8 +134,7 @@ class Rig(IModbusSlaveContext):
 
 async def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--port", type=int, default=0)
-    ap.add_argument("--address-file", required=True)
+    add_tcp_args(ap)
     ap.add_argument("--control", required=True)
     ap.add_argument("--state", required=True)
     ap.add_argument("--table", required=True, help="delta_s_mm,pressure_kpa,force_n CSV")

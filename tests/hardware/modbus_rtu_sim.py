@@ -21,7 +21,8 @@ from pymodbus.server.async_io import ModbusSerialServer
 from pymodbus.transaction import ModbusRtuFramer
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from modbus_regulator_sim import Regulator, exception_manipulator, write_atomically  # noqa: E402
+from modbus_regulator_sim import (Regulator, add_regulator_args, exception_manipulator,  # noqa: E402
+                                  write_atomically)
 
 
 async def main():
@@ -31,11 +32,7 @@ async def main():
     ap.add_argument("--parity", default="N", choices=["N", "E", "O"])
     ap.add_argument("--stop-bits", type=int, default=1, choices=[1, 2])
     ap.add_argument("--ready-file", required=True)
-    ap.add_argument("--control", required=True)
-    ap.add_argument("--state", required=True)
-    ap.add_argument("--tau", type=float, default=0.3)
-    ap.add_argument("--noise", type=float, default=0.05)
-    ap.add_argument("--seed", type=int, default=1)
+    add_regulator_args(ap)
     args = ap.parse_args()
 
     device = Regulator(args.tau, args.noise, args.seed)
