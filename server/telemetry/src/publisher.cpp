@@ -145,39 +145,33 @@ void Publisher::Impl::publish_state_once() {
   const bool v1 = wanted(state_readers), v2 = wanted(state_v2_readers);
   const bool ros1 = ros_state_writer.valid() && wanted(ros_state_readers);
   const bool ros2 = ros_state_v2_writer.valid() && wanted(ros_state_v2_readers);
+  const auto write = [this](dds_entity_t writer, const void* data, const char* what) {
+    const dds_return_t rc = dds_write(writer, data);
+    if (rc < 0) {
+      fail(dds_error(what, rc));
+    }
+  };
   spg_dds_GripperState out{};
   to_dds(sample, config.gripper_id, state_seq.fetch_add(1) + 1, &out);
   if (v2 || ros2) {
     spg_dds_GripperState2 out2{};
     to_dds(out, sample.lease, &out2);
     if (v2) {
-      const dds_return_t rc = dds_write(state_v2_writer.get(), &out2);
-      if (rc < 0) {
-        fail(dds_error("state v2 write", rc));
-      }
+      write(state_v2_writer.get(), &out2, "state v2 write");
     }
     if (ros2) {
       spg_msgs_msg_dds__GripperState2_ ros{};
       to_ros(out2, &ros);
-      const dds_return_t rc = dds_write(ros_state_v2_writer.get(), &ros);
-      if (rc < 0) {
-        fail(dds_error("ROS 2 state v2 write", rc));
-      }
+      write(ros_state_v2_writer.get(), &ros, "ROS 2 state v2 write");
     }
   }
   if (v1) {
-    const dds_return_t rc = dds_write(state_writer.get(), &out);
-    if (rc < 0) {
-      fail(dds_error("state write", rc));
-    }
+    write(state_writer.get(), &out, "state write");
   }
   if (ros1) {
     spg_msgs_msg_dds__GripperState_ ros{};
     to_ros(out, &ros);
-    const dds_return_t rc = dds_write(ros_state_writer.get(), &ros);
-    if (rc < 0) {
-      fail(dds_error("ROS 2 state write", rc));
-    }
+    write(ros_state_writer.get(), &ros, "ROS 2 state write");
   }
 }
 
