@@ -15,7 +15,10 @@ add_executable(spg_accuracy_test_coverage test_coverage.cpp)
 target_link_libraries(spg_accuracy_test_coverage PRIVATE spg_accuracy_support GTest::gtest_main
   spg_warnings)
 add_test(NAME accuracy.coverage COMMAND spg_accuracy_test_coverage)
-set_tests_properties(accuracy.coverage PROPERTIES LABELS integration TIMEOUT 600)
+# Label accuracy, not integration: hundreds of seeded sweeps through code paths the integration
+# tests already run, so stage 3 of deploy/test.sh (ASan, -L "unit|integration") does not repeat
+# them at ten times the cost; they run in stage 1 like every test.
+set_tests_properties(accuracy.coverage PROPERTIES LABELS accuracy TIMEOUT 600)
 # Step sweep against continuous ramp (docs/performance.md, "Continuous-ramp sensing").
 add_executable(spg-ramp-bench bench_ramp.cpp)
 target_link_libraries(spg-ramp-bench PRIVATE spg_accuracy_support spg_warnings)
@@ -26,4 +29,4 @@ add_executable(spg_accuracy_test_ramp test_ramp_vs_steps.cpp)
 target_link_libraries(spg_accuracy_test_ramp PRIVATE spg_accuracy_support GTest::gtest_main
   spg_warnings)
 add_test(NAME accuracy.ramp_vs_steps COMMAND spg_accuracy_test_ramp)
-set_tests_properties(accuracy.ramp_vs_steps PROPERTIES LABELS integration TIMEOUT 600)
+set_tests_properties(accuracy.ramp_vs_steps PROPERTIES LABELS accuracy TIMEOUT 600)

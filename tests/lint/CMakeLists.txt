@@ -1,9 +1,10 @@
 # Lint (label lint): the project's own configs over the project's own code, failing on a finding.
 #   lint.clang-format: .clang-format over every tracked C++ file;
-#   lint.clang-tidy: .clang-tidy over every tracked translation unit the build compiles (and the
-#     project's headers they include). It needs the generated headers, so it runs on a built tree,
-#     as ctest does after the build. It is the longest test (about 10 min of one core on the 2-core
-#     machine), so it is scheduled first and overlaps the tests that wait on the mock's physics.
+#   lint.clang-tidy: .clang-tidy over the shipped translation units the build compiles and the
+#     test-support library tests/support/src, not the test cases (clang_tidy.sh says why), and the
+#     project's headers they include. It needs the generated headers, so it runs on a built tree,
+#     as ctest does after the build. It is the longest test, so it is scheduled first and overlaps
+#     the tests that wait on the mock's physics.
 # Run alone with `ctest --preset default -L lint`.
 find_program(SPG_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
 find_program(SPG_CLANG_TIDY NAMES clang-tidy-14 clang-tidy REQUIRED)

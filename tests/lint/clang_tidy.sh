@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# lint.clang-tidy: clang-tidy (the project's .clang-tidy) over the project's own translation units
-# in the build's compile_commands.json, and over the project's headers they include. Generated code
-# (.pb.cc, .grpc.pb.cc, idlc output, configured sources) lives in the build tree: not checked.
+# lint.clang-tidy: clang-tidy (the project's .clang-tidy) over the project's shipped translation
+# units in the build's compile_commands.json, and over the project's headers they include. Generated
+# code (.pb.cc, .grpc.pb.cc, idlc output, configured sources) lives in the build tree: not checked.
+# Scope: everything outside tests/, plus the shared test-support library (tests/support/src). The
+# test cases themselves (140 of the 255 tracked C++ sources, over half the time) are not checked
+# here; they are still compiled with warnings as errors and run under ASan, UBSan and TSan.
 # Needs a built tree (the generated headers). Fails if clang-tidy reports anything.
 # Usage: clang_tidy.sh CLANG_TIDY SOURCE_DIR BUILD_DIR JOBS
 set -euo pipefail
@@ -15,8 +18,9 @@ if [ ! -f "$db" ]; then
   echo "lint.clang-tidy: no $db (configure first)" >&2
   exit 1
 fi
-# Translation units: the tracked sources that the build compiles.
-mapfile -t tus < <(spg_cpp_files '*.cpp' '*.cc' | sed "s|^|$src/|" |
+# Translation units: the tracked shipped sources (see Scope above) that the build compiles.
+mapfile -t tus < <(spg_cpp_files '*.cpp' '*.cc' |
+  awk '!/^tests\// || /^tests\/support\/src\//' | sed "s|^|$src/|" |
   grep -Fx -f <(/usr/bin/python3 -c 'import json, sys
 for e in json.load(open(sys.argv[1])): print(e["file"])' "$db"))
 if [ ${#tus[@]} -eq 0 ]; then
