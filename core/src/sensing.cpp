@@ -192,13 +192,18 @@ ProfileStep sense_step(const SweepSample& s, const StepRules& r, std::optional<N
     }
     dl = dr = st.deflection_mm;
   }
-  // The method's rules: no contact at or below the gap, no model beyond 10 mm.
+  // The method's rules: no contact at or below the gap, no model beyond 10 mm. Per side the
+  // object is free between the fingers: unequal ones push it toward the weaker, whose tip then
+  // touches while still inside its own rest gap, so contact is judged on the two together (the
+  // mean deformation). Symmetric, this is exactly delta_S <= G.
   const double gl = r.per_side ? r.left_gap_mm : r.gap_mm;
   const double gr = r.per_side ? r.right_gap_mm : r.gap_mm;
-  if (dl <= gl || dr <= gr) {
+  if ((dl - gl) + (dr - gr) <= 0.0) {
     return reject("NO_CONTACT");
   }
-  if (dl > SpaModel::kMaxDeflectionMm || dr > SpaModel::kMaxDeflectionMm) {
+  // A side below 0 mm is bent back past its rest (the free object pushed the weaker finger open):
+  // the model, calibrated on 0..10 mm, does not say its force either.
+  if (dl < 0.0 || dr < 0.0 || dl > SpaModel::kMaxDeflectionMm || dr > SpaModel::kMaxDeflectionMm) {
     return reject("OUT_OF_MODEL");
   }
   if (s.pressure_kpa < std::max(r.left.min_pressure_kpa(), r.right.min_pressure_kpa()) ||

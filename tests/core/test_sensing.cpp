@@ -183,12 +183,18 @@ TEST(Sensing, PerSideUsesEachSideAndReportsTheMismatch) {
   in.samples.push_back(s);
   s.pressure_kpa = 60;
   s.left_deflection_mm = 4.0;
-  s.right_deflection_mm = 1.5;  // right side below its gap
+  s.right_deflection_mm = 1.5;  // right tip inside its rest gap: the object slid toward it
+  in.samples.push_back(s);
+  s.pressure_kpa = 20;
+  s.left_deflection_mm = 1.3;  // 0.1 mm past its gap, the right 0.2 mm short of its own
+  s.right_deflection_mm = 1.4;
   in.samples.push_back(s);
   SensingOptions o;
   o.source = DeflectionSource::kPerSide;
   const StiffnessProfile p = sense_stiffness(in, gm, o);
-  const ProfileStep& st = p.steps[0];
+  ASSERT_EQ(p.steps.size(), 3u);               // sorted by pressure: 20, 40, 60 kPa
+  EXPECT_EQ(p.steps[0].reason, "NO_CONTACT");  // mean deformation -0.05 mm
+  const ProfileStep& st = p.steps[1];
   ASSERT_TRUE(st.accepted);
   const double fl = -0.032 * 3.0 + 0.876;
   const double fr = -0.032 * 2.5 + 0.876 * 0.9;
@@ -197,13 +203,22 @@ TEST(Sensing, PerSideUsesEachSideAndReportsTheMismatch) {
   EXPECT_NEAR(st.force_mismatch_n, std::fabs(fl - fr), 1e-12);
   EXPECT_NEAR(st.force_n, 0.5 * (fl + fr), 1e-12);
   EXPECT_NEAR(st.deformation_mm, 0.5 * ((3.0 - 1.2) + (2.5 - 1.6)), 1e-12);
-  EXPECT_NEAR(p.max_force_mismatch_n, std::fabs(fl - fr), 1e-12);
-  EXPECT_EQ(p.steps[1].reason, "NO_CONTACT");
+  // Contact on the two together (a free object): the mean deformation is positive.
+  const ProfileStep& s60 = p.steps[2];
+  ASSERT_TRUE(s60.accepted);
+  const SpaLine l60 = pub.line_at(60);
+  const double fl60 = l60.slope_n_per_mm * 4.0 + l60.intercept_n;
+  const double fr60 = l60.slope_n_per_mm * 1.5 + 0.9 * l60.intercept_n;
+  EXPECT_NEAR(s60.deformation_mm, 0.5 * ((4.0 - 1.2) + (1.5 - 1.6)), 1e-12);
+  EXPECT_NEAR(s60.left_force_n, fl60, 1e-12);
+  EXPECT_NEAR(s60.right_force_n, fr60, 1e-12);
+  EXPECT_NEAR(p.max_force_mismatch_n, std::max(std::fabs(fl - fr), std::fabs(fl60 - fr60)), 1e-12);
   std::printf("per side 40 kPa: F_L %.4f F_R %.4f mismatch %.4f N\n", st.left_force_n,
               st.right_force_n, st.force_mismatch_n);
   // Per side without per-side deflections: the step says why.
   in.samples[0].right_deflection_mm = kNaN;
-  EXPECT_EQ(fp_reason(in, gm, o), "NO_CONTACT");  // 40 kPa now NO_DEFLECTION, 60 kPa NO_CONTACT
+  in.samples[1].right_deflection_mm = kNaN;
+  EXPECT_EQ(fp_reason(in, gm, o), "NO_CONTACT");  // 40, 60 kPa NO_DEFLECTION, 20 kPa NO_CONTACT
 }
 
 TEST(Sensing, UnsortedInputAndInvalidFrames) {
