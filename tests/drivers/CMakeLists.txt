@@ -8,7 +8,8 @@ function(spg_driver_test name label)
 endfunction()
 
 spg_driver_test(spg_drivers_unit unit
-  test_params_factory.cpp test_lifecycle_limits.cpp test_mock_physics.cpp test_mock_truth.cpp
+  test_params_factory.cpp test_lifecycle_limits.cpp test_mock_physics.cpp test_mock_free_object.cpp
+  test_mock_truth.cpp
   test_replay.cpp)
 spg_driver_test(spg_drivers_faults unit test_faults.cpp)
 spg_driver_test(spg_drivers_integration integration

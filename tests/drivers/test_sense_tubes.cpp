@@ -126,7 +126,8 @@ INSTANTIATE_TEST_SUITE_P(StudyTubes, SenseTubes,
                          [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
 
 // Two SPAs that behave differently (left 15 % stronger): the per-side path with per-side models
-// recovers each side's deflection and force.
+// recovers each side's deflection and force. The object is free, so it slides toward the weaker
+// right finger until both forces are equal; the mean deformation is still the object's.
 TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
   MockConfig c;
   c.time_scale = 50.0;
@@ -153,7 +154,17 @@ TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
                "sensed\n";
   std::vector<double> errors;
   for (const ProfileStep& s : profile.steps) {
-    if (!s.accepted) continue;
+    if (!s.accepted) {
+      // Past 70 kPa the object has pushed the weaker finger open past its rest (a deflection
+      // below 0 mm): the model cannot say its force there.
+      std::cout << "    " << std::setw(5) << s.pressure_kpa << " | rejected " << s.reason
+                << ", right deflection true " << truth.at(s.pressure_kpa).right.deflection_mm
+                << "\n";
+      if (s.reason == "OUT_OF_MODEL") {
+        EXPECT_LT(truth.at(s.pressure_kpa).right.deflection_mm, 0.15);
+      }
+      continue;
+    }
     const MockTruth& t = truth.at(s.pressure_kpa);
     std::cout << "    " << std::setw(5) << s.pressure_kpa << " | " << t.left.deflection_mm << " "
               << s.left_deflection_mm << " " << t.left.force_n << " " << s.left_force_n << " | "
@@ -165,6 +176,9 @@ TEST(SenseAsymmetric, PerSideDeflectionAndForceWithPerSideModels) {
     // held with 0.1 px and the exact calibration.
     EXPECT_NEAR(s.left_deflection_mm, t.left.deflection_mm, 0.15);
     EXPECT_NEAR(s.right_deflection_mm, t.right.deflection_mm, 0.15);
+    EXPECT_GT(t.object_shift_mm, 0.1);
+    EXPECT_NEAR(t.left.force_n, t.right.force_n, 1e-6);
+    EXPECT_NEAR(s.deformation_mm, 0.5 * (t.left.deformation_mm + t.right.deformation_mm), 0.15);
     errors.push_back(std::abs(s.left_force_n - t.left.force_n) / t.left.force_n);
     errors.push_back(std::abs(s.right_force_n - t.right.force_n) / t.right.force_n);
   }

@@ -28,6 +28,7 @@ std::vector<std::string> MockConfig::keys() {
           "object_creep",
           "object_creep_tau_s",
           "object_hysteresis",
+          "object_free",
           "camera",
           "depth_mm",
           "pixel_noise_px",
@@ -89,6 +90,7 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.object_creep = p.get_double("object_creep", c.object_creep, 0.0, 1.0);
   c.object_creep_tau_s = p.get_double("object_creep_tau_s", c.object_creep_tau_s, 0.01, 1000.0);
   c.object_hysteresis = p.get_double("object_hysteresis", c.object_hysteresis, 0.0, 0.9);
+  c.object_free = p.get_bool("object_free", c.object_free);
   const std::string camera =
       p.get_choice("camera", "observations", {"none", "observations", "images"});
   c.camera = camera == "none"           ? MockCamera::kNone

@@ -91,7 +91,8 @@ Result<double> MockDriver::do_rig_read_force_n() {
   if (!std::isfinite(s.rig_pos)) {
     return Result<double>::success(0.0);
   }
-  const MockSideTruth t = s.side(s.rig_left(), s.pressure, true);
+  const auto sides = s.sides(s.pressure, true);
+  const MockSideTruth& t = s.rig_left() ? sides.left : sides.right;
   if (!t.touching) {
     return Result<double>::success(0.0);  // the tip does not reach the load cell
   }

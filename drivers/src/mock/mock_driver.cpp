@@ -99,7 +99,8 @@ MockTruth MockDriver::truth() const {
 
 MockSideTruth MockDriver::solve_side(bool left, double pressure_kpa) const {
   std::lock_guard<std::mutex> lock(impl_->m);
-  return impl_->side(left, pressure_kpa, false, false);
+  const auto sides = impl_->sides(pressure_kpa, false, false);
+  return left ? sides.left : sides.right;
 }
 
 const vision::StereoCalibration& MockDriver::true_calibration() const { return impl_->calib; }
@@ -142,7 +143,7 @@ Status MockDriver::do_configure() {
   std::lock_guard<std::mutex> lock(impl_->m);
   Impl& s = *impl_;
   const MockConfig& c = s.cfg;
-  s.step_memo[0] = s.step_memo[1] = {};  // what the solve depends on is (re)set below
+  s.step_memo = {};  // what the solve depends on is (re)set below
   try {
     if (!c.model_file.empty()) {
       std::string text;

@@ -1,9 +1,11 @@
 #pragma once
 // Private state of MockDriver, shared by its translation units.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <mutex>
 #include <random>
 
@@ -95,40 +97,45 @@ struct MockDriver::Impl {
         reached_s = t;
       }
       if (has_history()) {
-        for (bool left : {true, false}) {
-          mock::ObjectLaw::advance(left ? left_state : right_state, step_deformation(left), dt,
-                                   dynamics);
-        }
+        const StepMemo& x = step_deformations();  // both sides first: a free object couples them
+        mock::ObjectLaw::advance(left_state, x.deformation_mm[0], dt, dynamics);
+        mock::ObjectLaw::advance(right_state, x.deformation_mm[1], dt, dynamics);
       }
     }
     sim_s = std::max(sim_s, now);
   }
-  /// The last equilibrium of each side in advance(): the solve is a pure function of the
+  /// The last equilibrium of the two sides in advance(): the solve is a pure function of the
   /// pressure, the rig's position and the object's history (the rest is set by configure(),
   /// which clears it), so an unchanged input gives the stored result bit for bit. An idle
   /// gripper read at 1 kHz (telemetry) solved both sides on every read (issue 15).
   struct StepMemo {
     bool valid = false;
-    uint64_t pressure = 0, blocked = 0, peak = 0, lag = 0;  ///< the inputs' bits
-    double deformation_mm = 0.0;
+    uint64_t pressure = 0, blocked = 0;
+    uint64_t history[4] = {0, 0, 0, 0};  ///< the inputs' bits: peak and lag, left then right
+    double deformation_mm[2] = {0.0, 0.0};
   };
-  StepMemo step_memo[2];
+  StepMemo step_memo;
   static uint64_t bits(double v) {
     uint64_t b = 0;
     std::memcpy(&b, &v, sizeof b);
     return b;
   }
-  double step_deformation(bool left) {
-    const mock::ObjectState& st = left ? left_state : right_state;
-    const double blocked = cfg.rig && left == rig_left() ? rig_pos : kNaN;
-    StepMemo& memo = step_memo[left ? 0 : 1];
+  const StepMemo& step_deformations() {
+    const double blocked = stage_blocks() ? rig_pos : kNaN;
+    const uint64_t history[4] = {bits(left_state.peak_mm), bits(left_state.lag_mm),
+                                 bits(right_state.peak_mm), bits(right_state.lag_mm)};
+    StepMemo& memo = step_memo;
     if (memo.valid && memo.pressure == bits(pressure) && memo.blocked == bits(blocked) &&
-        memo.peak == bits(st.peak_mm) && memo.lag == bits(st.lag_mm)) {
-      return memo.deformation_mm;
+        std::equal(std::begin(history), std::end(history), std::begin(memo.history))) {
+      return memo;
     }
-    const double x = side(left, pressure, true).deformation_mm;
-    memo = {true, bits(pressure), bits(blocked), bits(st.peak_mm), bits(st.lag_mm), x};
-    return x;
+    const Sides x = sides(pressure, true);
+    memo = {true,
+            bits(pressure),
+            bits(blocked),
+            {history[0], history[1], history[2], history[3]},
+            {x.left.deformation_mm, x.right.deformation_mm}};
+    return memo;
   }
   double read_sensor() {
     if (stuck) {
@@ -140,19 +147,42 @@ struct MockDriver::Impl {
     return last_read;
   }
   bool rig_left() const { return cfg.rig_side == "left"; }
-  /// with_history false: the object's static backbone (hand checks).
-  MockSideTruth side(bool left, double p, bool with_rig, bool with_history = true) const {
-    const double blocked = with_rig && cfg.rig && left == rig_left() ? rig_pos : kNaN;
-    MockSideTruth t = mock::solve_equilibrium(
-        left ? left_spa : right_spa, object, geometry, p, blocked,
-        with_history ? (left ? &left_state : &right_state) : nullptr, dynamics);
+  /// The rig's stage holds one tip (configured and engaged).
+  bool stage_blocks() const { return cfg.rig && std::isfinite(rig_pos); }
+  struct Sides {
+    MockSideTruth left, right;
+    double object_shift_mm = 0.0;
+  };
+  /// Both sides' equilibrium at pressure p. with_history false: the object's static backbone
+  /// (hand checks). A free object (object_free, no stage engaged) slides until the contact forces
+  /// balance; otherwise each side meets the object held at the centre.
+  Sides sides(double p, bool with_rig, bool with_history = true) const {
+    const mock::ObjectState* ls = with_history ? &left_state : nullptr;
+    const mock::ObjectState* rs = with_history ? &right_state : nullptr;
+    Sides out;
+    if (cfg.object_free && object.present() && !(with_rig && stage_blocks())) {
+      const mock::FreeObjectTruth f =
+          mock::solve_free_object(left_spa, right_spa, object, geometry, p, ls, rs, dynamics);
+      out = {f.left, f.right, f.shift_mm};
+    } else {
+      const double blocked = with_rig && stage_blocks() ? rig_pos : kNaN;
+      out.left = mock::solve_equilibrium(left_spa, object, geometry, p, rig_left() ? blocked : kNaN,
+                                         ls, dynamics);
+      out.right = mock::solve_equilibrium(right_spa, object, geometry, p,
+                                          rig_left() ? kNaN : blocked, rs, dynamics);
+    }
+    place(out.left, true, out.object_shift_mm);
+    place(out.right, false, out.object_shift_mm);
+    return out;
+  }
+  /// Fills a side's stiffness and its tip and edge in camera 1's frame.
+  void place(MockSideTruth& t, bool left, double shift_mm) const {
     t.stiffness_n_per_mm = t.touching ? object.stiffness_n_per_mm(t.deformation_mm) : 0.0;
     const double half = rest_distance() / 2.0;
     const double sign = left ? -1.0 : 1.0;
     t.tip_mm = centre_mm + axis * (sign * (half - t.deflection_mm));
     const double half_w = object.present() ? cfg.object_width_mm / 2.0 : 0.0;
-    t.edge_mm = centre_mm + axis * (sign * (half_w - t.deformation_mm));
-    return t;
+    t.edge_mm = centre_mm + axis * (shift_mm + sign * (half_w - t.deformation_mm));
   }
   MockTruth truth_now() const {
     MockTruth t;
@@ -161,8 +191,10 @@ struct MockDriver::Impl {
     t.true_pressure_kpa = pressure;
     t.object_width_mm = object.present() ? cfg.object_width_mm : kNaN;
     t.rest_tip_distance_mm = rest_distance();
-    t.left = side(true, pressure, true);
-    t.right = side(false, pressure, true);
+    const Sides x = sides(pressure, true);
+    t.left = x.left;
+    t.right = x.right;
+    t.object_shift_mm = x.object_shift_mm;
     t.tip_distance_mm = cv::norm(t.right.tip_mm - t.left.tip_mm);
     t.rig_position_mm = rig_pos;
     return t;
@@ -173,7 +205,7 @@ struct MockDriver::Impl {
     s.right.position_mm = t.right.tip_mm;
     s.object.present = object.present();
     s.object.width_mm = cfg.object_width_mm;
-    s.object.centre_x_mm = centre_mm[0];
+    s.object.centre_x_mm = centre_mm[0] + axis[0] * t.object_shift_mm;
     s.object.depth_mm = centre_mm[2];
     return s;
   }

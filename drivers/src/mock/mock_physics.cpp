@@ -172,4 +172,41 @@ MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object, con
   return t;
 }
 
+FreeObjectTruth solve_free_object(const SpaSide& left, const SpaSide& right,
+                                  const ObjectLaw& object, const SideGeometry& g, double p,
+                                  const ObjectState* left_state, const ObjectState* right_state,
+                                  const ObjectDynamics& dyn) {
+  const auto at = [&](double shift, bool is_left) {
+    SideGeometry side = g;
+    const double s = is_left ? shift : -shift;
+    side.gap_mm += s;
+    side.midline_mm += s;
+    return solve_equilibrium(is_left ? left : right, object, side, p, kNaN,
+                             is_left ? left_state : right_state, dyn);
+  };
+  FreeObjectTruth f{at(0.0, true), at(0.0, false), 0.0};
+  // Moving the object toward the right tip opens the left gap (less left force) and closes the
+  // right one (more right force): the imbalance F_left - F_right does not increase with the
+  // shift. At 0 it is exactly 0 for symmetric sides, or when neither side touches (the object
+  // stays where it was put).
+  const double imbalance = f.left.force_n - f.right.force_n;
+  if (!object.present() || imbalance == 0.0) return f;
+  // Each gap stays above the fingers' largest opening, so a side can always back away.
+  const double reach = g.gap_mm + g.max_opening_mm;
+  double lo = imbalance > 0.0 ? 0.0 : -reach;
+  double hi = imbalance > 0.0 ? reach : 0.0;
+  for (int i = 0; i < 60 && hi - lo > 1e-9; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (at(mid, true).force_n - at(mid, false).force_n > 0.0) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  f.shift_mm = 0.5 * (lo + hi);
+  f.left = at(f.shift_mm, true);
+  f.right = at(f.shift_mm, false);
+  return f;
+}
+
 }  // namespace spg::drivers::mock

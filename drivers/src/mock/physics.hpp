@@ -85,4 +85,20 @@ MockSideTruth solve_equilibrium(const SpaSide& spa, const ObjectLaw& object,
                                 double blocked_at_mm, const ObjectState* state = nullptr,
                                 const ObjectDynamics& dynamics = {});
 
+/// Both tips on a free object (issue 11, section 1): nothing holds the object along the squeeze
+/// axis, so it slides by shift_mm (toward the right tip: positive) until the two contact forces
+/// balance. The left tip's gap and midline grow by the shift, the right's shrink by it; each side
+/// is then solve_equilibrium() with its gap, and |F_left - F_right| vanishes (to the bisection's
+/// resolution) whenever either side touches. Symmetric sides balance at shift 0, bit for bit the
+/// fixed object's solution. No rig stage: with a stage the object is not held by two fingers.
+struct FreeObjectTruth {
+  MockSideTruth left, right;
+  double shift_mm = 0.0;
+};
+FreeObjectTruth solve_free_object(const SpaSide& left, const SpaSide& right,
+                                  const ObjectLaw& object, const SideGeometry& geometry,
+                                  double pressure_kpa, const ObjectState* left_state = nullptr,
+                                  const ObjectState* right_state = nullptr,
+                                  const ObjectDynamics& dynamics = {});
+
 }  // namespace spg::drivers::mock

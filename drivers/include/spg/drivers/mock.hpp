@@ -9,7 +9,8 @@
 // - An object between the tips: one of the study's four tubes (compression test table embedded in
 //   drivers/src/mock/tubes.cpp), a linear spring, or none. Each side's static equilibrium:
 //   free tip: F_S(d, P) = 0; touching: F_S(d, P) = F_O(d - G). Tips cannot pass the midline
-//   (half the rest tip distance): there the motion is bounded.
+//   (half the rest tip distance): there the motion is bounded. The object is free (default): with
+//   unequal fingers it slides by s until both contact forces are equal (gaps G + s and G - s).
 // - A stereo camera: scene built from the true geometry (tips on the x axis of camera 1, at
 //   depth_mm, moving toward each other), returned as projected observations (exact + pixel noise)
 //   or images rendered by the synthetic renderer.
@@ -66,6 +67,9 @@ struct MockConfig {
   double object_creep = 0.15;          ///< extra force share of a sudden loading, relaxing
   double object_creep_tau_s = 2.0;     ///< creep (relaxation) time constant
   double object_hysteresis = 0.1;      ///< unloading loses this share of the force near 0 mm
+  /// The object is free along the squeeze axis: with unequal fingers it slides until the two
+  /// contact forces balance (false: held at the centre, each side squeezes it on its own).
+  bool object_free = true;
   // Camera.
   MockCamera camera = MockCamera::kObservations;
   double depth_mm = 190.0;      ///< tips' depth in camera 1
@@ -122,6 +126,7 @@ struct MockTruth {
   MockSideTruth left;
   MockSideTruth right;
   double rig_position_mm = kNaN;  ///< NaN: stage not engaged
+  double object_shift_mm = 0.0;   ///< a free object's slide toward the right tip (object_free)
 };
 
 /// A stepwise compression test as a load-cell stage would run it (the study's: 0.1..6 mm).
