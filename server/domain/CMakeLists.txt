@@ -13,7 +13,7 @@ target_include_directories(spg_domain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_definitions(spg_domain PRIVATE SPG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spg_domain
   PUBLIC spg_core spg_vision spg_drivers spg_procedures spg_storage
-  PRIVATE spg_warnings spdlog::spdlog opencv_imgcodecs opencv_imgproc)  # CalibrateCamera: decode, grey
+  PRIVATE spg_warnings spdlog::spdlog opencv_imgproc)  # CalibrateCamera: grey (decode: spg_drivers)
 set_target_properties(spg_domain PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The domain's value types alone (records, settings), for the storage and the wire converters.

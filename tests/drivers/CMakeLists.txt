@@ -19,7 +19,13 @@ target_link_libraries(spg_drivers_integration PRIVATE opencv_imgcodecs)  # write
 # The camera (issue 10): parameters and failures (unit), rendered frames through real video files
 # and image sequences (integration).
 spg_driver_test(spg_drivers_camera_unit unit test_camera_params.cpp)
+spg_driver_test(spg_drivers_camera_module unit test_camera_module.cpp)
+spg_driver_test(spg_drivers_camera_module_install unit test_camera_module_install.cpp)
+target_compile_definitions(spg_drivers_camera_module_install PRIVATE
+  SPG_VIDEOIO_INSTALL_SUBDIR="${CMAKE_INSTALL_LIBDIR}/spg/modules"
+  SPG_VIDEOIO_BUILD_PATH="$<TARGET_FILE:spg_videoio>")
 spg_driver_test(spg_drivers_camera_video integration test_camera_video.cpp)
-foreach(t spg_drivers_camera_unit spg_drivers_camera_video)
+foreach(t spg_drivers_camera_unit spg_drivers_camera_module spg_drivers_camera_module_install
+          spg_drivers_camera_video)
   target_link_libraries(${t} PRIVATE spg::sim spg_vision opencv_videoio opencv_imgcodecs)
 endforeach()

@@ -23,7 +23,8 @@ echo "packages: $(basename "$runtime") $(basename "$dev")"
 [[ $(dpkg-deb -f "$runtime" Package) == spg ]] || fail "Package is not spg"
 depends=$(dpkg-deb -f "$runtime" Depends)
 echo "Depends: $depends"
-for lib in 'libgrpc\+\+1' 'libprotobuf[0-9]' 'libddsc0' 'libsqlite3-0' 'libyaml-cpp0'; do
+for lib in 'libgrpc\+\+1' 'libprotobuf[0-9]' 'libddsc0' 'libsqlite3-0' 'libyaml-cpp0' \
+           'libopencv-videoio'; do  # the last from the camera module
   grep -Eq "(^|, )$lib" <<<"$depends" || fail "Depends lacks $lib"
 done
 dpkg-deb -e "$runtime" "$scratch/control"
@@ -37,6 +38,9 @@ for f in ./usr/bin/spgd ./usr/bin/spgctl ./usr/bin/spg-telemetry \
          ./usr/share/doc/spg/method.md; do
   grep -qx -- "$f" <<<"$contents" || fail "$f missing from $(basename "$runtime")"
 done
+# The camera module, where spgd looks for it (docs/hardware-camera.md): <bin>/../<libdir>/spg/modules.
+grep -Eq -- '^\./usr/lib(/[^/]+)?/spg/modules/libspg_videoio\.so$' <<<"$contents" ||
+  fail "the camera module libspg_videoio.so is missing from $(basename "$runtime")"
 dev_contents=$(dpkg-deb -c "$dev" | awk '{print $6}')
 for pattern in '/cmake/spg/spgConfig\.cmake$' '/include/spg/client/client\.hpp$' \
                '/include/spg/v1/gripper\.grpc\.pb\.h$' '/spg/proto/spg/v1/gripper\.proto$' \

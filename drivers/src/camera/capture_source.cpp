@@ -40,7 +40,7 @@ void CaptureSource::read_loop(const Clock& clock) {
     std::int64_t now = 0;
     {
       std::lock_guard<std::timed_mutex> cap_lock(cap_m_);
-      ok = cap_.grab();
+      ok = cap_->grab();
       now = clock();
       if (ok) {
         cap_stamp_ns_ = now;
@@ -83,7 +83,7 @@ bool CaptureSource::retrieve_newest(cv::Mat& out, Deadline deadline, std::int64_
   }
   bool ok = false;
   if (cap_m_.try_lock_until(deadline)) {
-    ok = cap_.retrieve(out) && !out.empty();
+    ok = cap_->retrieve(out) && !out.empty();
     stamp_ns = cap_stamp_ns_;
     cap_m_.unlock();
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Private to the camera device (video_camera.cpp): one cv::VideoCapture source.
+// Private to the camera device (video_camera.cpp): one video source (video_source.hpp).
 //
 // A file or an image sequence is read on demand: each grab reads its next frame. A live source
 // (a V4L2 device, a network stream) is read continuously by a thread of its own, and a grab takes
@@ -14,10 +14,12 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
+
+#include "camera/video_source.hpp"
 
 namespace spg::drivers::camera_detail {
 
@@ -26,8 +28,8 @@ using Deadline = std::chrono::steady_clock::time_point;
 
 class CaptureSource {
  public:
-  CaptureSource(std::string name, bool device, bool network)
-      : name_(std::move(name)), device_(device), network_(network) {}
+  CaptureSource(std::unique_ptr<VideoSource> source, std::string name, bool device, bool network)
+      : name_(std::move(name)), device_(device), network_(network), cap_(std::move(source)) {}
   ~CaptureSource() { stop(); }
   CaptureSource(const CaptureSource&) = delete;
   CaptureSource& operator=(const CaptureSource&) = delete;
@@ -38,7 +40,7 @@ class CaptureSource {
   bool live() const noexcept { return device_ || network_; }
   /// The capture itself: for opening and setting up, and for on-demand reads. Once start() ran,
   /// only the reader thread and retrieve_newest() touch it.
-  cv::VideoCapture& cap() noexcept { return cap_; }
+  VideoSource& cap() noexcept { return *cap_; }
 
   /// Starts the reader thread (live sources only). `clock` stamps the frames' arrival.
   void start(Clock clock);
@@ -65,9 +67,9 @@ class CaptureSource {
   std::string name_;
   bool device_ = false;
   bool network_ = false;
-  cv::VideoCapture cap_;
-  std::timed_mutex cap_m_;         ///< guards cap_ and cap_stamp_ns_ once the reader runs
-  std::int64_t cap_stamp_ns_ = 0;  ///< arrival of the frame cap_ holds
+  std::unique_ptr<VideoSource> cap_;  ///< never null
+  std::timed_mutex cap_m_;            ///< guards cap_ and cap_stamp_ns_ once the reader runs
+  std::int64_t cap_stamp_ns_ = 0;     ///< arrival of the frame cap_ holds
   std::thread reader_;
   std::atomic<bool> stopping_{false};
   mutable std::mutex m_;  ///< the fields below

@@ -1,10 +1,10 @@
 // VideoCameraDevice: cv::VideoCapture on V4L2 devices, video files and image sequences, one code
-// path (spg/drivers/camera.hpp).
+// path (spg/drivers/camera.hpp), through the module libspg_videoio (camera/video_source.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/videoio.hpp>
+#include <opencv2/videoio.hpp>  // the constants only: libspg_videoio links the library
 #include <utility>
 
 #include "../file_util.hpp"
@@ -43,6 +43,13 @@ int api_of(const std::string& backend, const std::string& name) {
     return cv::CAP_FFMPEG;
   }
   return is_pattern(name) ? cv::CAP_IMAGES : cv::CAP_ANY;
+}
+
+/// cv::VideoWriter::fourcc: the four characters, first in the lowest byte (fourcc_text's inverse).
+double fourcc(const std::string& f) {
+  unsigned v = 0;
+  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(f[static_cast<size_t>(i)]);
+  return static_cast<double>(v);
 }
 
 std::string fourcc_text(double code) {
@@ -114,11 +121,11 @@ Status VideoCameraDevice::open_source(Source& s, const std::string& name) {
     return failed(s.device() ? "no such device (v4l2-ctl --list-devices lists the cameras)"
                              : "no such file");
   }
-  cv::VideoCapture& cap = s.cap();
+  camera_detail::VideoSource& cap = s.cap();
   bool opened = false;
   try {
     if (all_digits(name)) {
-      opened = cap.open(std::stoi(name), api);
+      opened = cap.open_index(std::stoi(name), api);
     } else if (s.network() && (api == cv::CAP_FFMPEG || api == cv::CAP_ANY)) {
       // FFmpeg gives up on a stream that does not answer within these (else 30 s each).
       opened =
@@ -126,19 +133,19 @@ Status VideoCameraDevice::open_source(Source& s, const std::string& name) {
                    {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(config_.open_timeout_ms),
                     cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(config_.frame_timeout_ms)});
     } else {
-      opened = cap.open(name, api);
+      opened = cap.open(name, api, {});
     }
   } catch (const cv::Exception& e) {
     return failed(std::string("OpenCV: ") + e.what());
   }
-  if (!opened || !cap.isOpened()) {
+  if (!opened || !cap.is_opened()) {
     return failed(s.network() ? "cannot be opened (no answer, not a video stream, or no backend "
                                 "reads it)"
                               : "cannot be opened (no backend reads it)");
   }
   if (s.device()) {
     const std::string& f = config_.fourcc;
-    cap.set(cv::CAP_PROP_FOURCC, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]));
+    cap.set(cv::CAP_PROP_FOURCC, fourcc(f));
     cap.set(cv::CAP_PROP_FRAME_WIDTH, config_.width);
     cap.set(cv::CAP_PROP_FRAME_HEIGHT, config_.height);
     if (!cap.set(cv::CAP_PROP_FPS, config_.fps)) notes_.push_back(name + ": fps refused");
@@ -169,14 +176,19 @@ Status VideoCameraDevice::open() {
   close();
   notes_.clear();
   frames_ = 0;
-  const auto make = [](const std::string& name) {
-    return std::make_unique<Source>(name, is_device(name), is_network(name));
+  std::string why;
+  const auto make = [&why](const std::string& name) -> std::unique_ptr<Source> {
+    auto video = camera_detail::make_video_source(&why);
+    if (!video) return nullptr;
+    return std::make_unique<Source>(std::move(video), name, is_device(name), is_network(name));
   };
   auto first = make(config_.device);
+  if (!first) return Status::failure("CAMERA_OPEN_FAILED", why);
   if (Status s = open_source(*first, config_.device); !s.ok) return s;
   std::unique_ptr<Source> second;
   if (config_.layout == CameraLayout::kTwoDevices) {
     second = make(config_.device2);
+    if (!second) return Status::failure("CAMERA_OPEN_FAILED", why);
     if (Status s = open_source(*second, config_.device2); !s.ok) return s;
   }
   first_ = std::move(first);
@@ -197,7 +209,8 @@ Status VideoCameraDevice::lost(const std::string& detail) {
 namespace {
 
 /// Why a read of this source failed: the end of a file, or the device.
-std::string read_failure(cv::VideoCapture& cap, const std::string& name, bool device, long frames) {
+std::string read_failure(camera_detail::VideoSource& cap, const std::string& name, bool device,
+                         long frames) {
   const std::string after = " after " + std::to_string(frames) + " frames";
   if (device) return "read failed on '" + name + "'" + after + " (device gone or not streaming)";
   const double count = cap.get(cv::CAP_PROP_FRAME_COUNT);
@@ -253,7 +266,7 @@ Result<Frame> VideoCameraDevice::grab() {
       return Result<Frame>::failure(lost(why));
     }
   } else {
-    cv::VideoCapture& c1 = first_->cap();
+    camera_detail::VideoSource& c1 = first_->cap();
     const bool got1 = c1.grab();
     const bool got2 = !second_ || second_->cap().grab();
     const bool ok1 = got1 && c1.retrieve(a) && !a.empty();

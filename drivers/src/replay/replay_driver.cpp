@@ -5,8 +5,8 @@
 #include <regex>
 
 #include "file_util.hpp"
-#include "image_file.hpp"
 #include "spg/core/error.hpp"
+#include "spg/drivers/image_codecs.hpp"
 #include "spg/drivers/replay.hpp"
 #include "spg/vision/calibration.hpp"
 
@@ -191,7 +191,7 @@ Result<Frame> ReplayDriver::do_capture() {
     return Result<Frame>::success(std::move(frame));
   }
   std::string error;
-  cv::Mat a = detail::read_colour_image(step.cam1_path, &error);
+  cv::Mat a = read_colour_image(step.cam1_path, &error);
   if (a.empty()) {
     return Result<Frame>::failure(fail("RECORDING_UNREADABLE", error));
   }
@@ -202,7 +202,7 @@ Result<Frame> ReplayDriver::do_capture() {
     images.cam2 = a(cv::Rect(half, 0, half, a.rows)).clone();
   } else {
     images.cam1 = a;
-    images.cam2 = detail::read_colour_image(step.cam2_path, &error);
+    images.cam2 = read_colour_image(step.cam2_path, &error);
     if (images.cam2.empty()) {
       return Result<Frame>::failure(fail("RECORDING_UNREADABLE", error));
     }

@@ -2,11 +2,11 @@
 // -> vision::calibrate_stereo -> refusal rules -> calibration file, storage, active pipeline.
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "oplog.hpp"
 #include "spg/domain/validate.hpp"
+#include "spg/drivers/image_codecs.hpp"
 #include "spg/vision/calibration.hpp"
 #include "spg/vision/image_header.hpp"
 
@@ -94,11 +94,12 @@ std::vector<std::pair<vision::EncodedImageSize, vision::EncodedImageSize>> decla
 /// search converts it to: the same cv::cvtColor, so the same corners).
 cv::Mat decode(const std::string& bytes, const vision::EncodedImageSize& declared,
                std::size_t index, const char* which) {
+  if (const std::string why = drivers::image_codecs_error(); !why.empty())
+    throw Unavailable("IMAGE_CODECS_UNAVAILABLE", why);  // the library, not the image
   cv::Mat m;
+  std::string why;
   try {
-    m = cv::imdecode(
-        cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-        cv::IMREAD_COLOR);
+    m = drivers::decode_colour_image(bytes, &why);
   } catch (const cv::Exception&) {
     m.release();
   }
