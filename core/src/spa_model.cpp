@@ -338,4 +338,45 @@ SpaModel SpaModel::from_text(const std::string& text) {
   }
 }
 
+SpaModel mean_model(const SpaModel& a, const SpaModel& b) {
+  require_model(a);
+  require_model(b);
+  const double lo = std::max(a.min_pressure_kpa(), b.min_pressure_kpa());
+  const double hi = std::min(a.max_pressure_kpa(), b.max_pressure_kpa());
+  if (lo > hi) {
+    throw InvalidArgument("NO_COMMON_PRESSURE",
+                          "the models' pressure ranges " + num(a.min_pressure_kpa()) + ".." +
+                              num(a.max_pressure_kpa()) + " and " + num(b.min_pressure_kpa()) +
+                              ".." + num(b.max_pressure_kpa()) + " kPa do not overlap");
+  }
+  std::vector<double> pressures;
+  for (const SpaModel* m : {&a, &b}) {
+    for (const SpaLine& l : m->lines()) {
+      if (l.pressure_kpa >= lo && l.pressure_kpa <= hi) pressures.push_back(l.pressure_kpa);
+    }
+  }
+  std::sort(pressures.begin(), pressures.end());
+  pressures.erase(std::unique(pressures.begin(), pressures.end()), pressures.end());
+  std::vector<SpaLine> lines;
+  lines.reserve(pressures.size());
+  for (double p : pressures) {
+    const SpaLine x = a.line_at(p);
+    const SpaLine y = b.line_at(p);
+    SpaLine m;
+    m.pressure_kpa = p;
+    m.slope_n_per_mm = 0.5 * (x.slope_n_per_mm + y.slope_n_per_mm);
+    m.intercept_n = 0.5 * (x.intercept_n + y.intercept_n);
+    m.slope_ci95_n_per_mm = 0.5 * (x.slope_ci95_n_per_mm + y.slope_ci95_n_per_mm);
+    m.intercept_ci95_n = 0.5 * (x.intercept_ci95_n + y.intercept_ci95_n);
+    m.rmse_n = 0.5 * (x.rmse_n + y.rmse_n);
+    m.points_used = std::min(x.points_used, y.points_used);
+    m.mean_deflection_mm = 0.5 * (x.mean_deflection_mm + y.mean_deflection_mm);
+    lines.push_back(m);
+  }
+  SpaModel out(std::move(lines), a.name() == b.name() ? a.name() : a.name() + " + " + b.name());
+  out.set_calibrated_deflection_mm(
+      std::min(a.calibrated_deflection_mm(), b.calibrated_deflection_mm()));
+  return out;
+}
+
 }  // namespace spg

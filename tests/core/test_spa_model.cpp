@@ -28,6 +28,78 @@ SpaModel two_lines() {
 
 }  // namespace
 
+SpaLine mean_case_line(double p, double a, double b, double a_ci, int n) {
+  SpaLine l;
+  l.pressure_kpa = p;
+  l.slope_n_per_mm = a;
+  l.intercept_n = b;
+  l.slope_ci95_n_per_mm = a_ci;
+  l.intercept_ci95_n = 2 * a_ci;
+  l.rmse_n = 3 * a_ci;
+  l.points_used = n;
+  l.mean_deflection_mm = 10 * a;
+  return l;
+}
+
+// Two fingers' models (issue 11) averaged by hand: a has lines at 10 and 30 kPa, b at 20 and
+// 40 kPa. The common range is 20..30 kPa; the union of their pressures there is {20, 30}.
+// At 20: a interpolates to (0.20, 0.40), b is (0.40, 1.00): mean (0.30, 0.70).
+// At 30: a is (0.30, 0.60), b interpolates to (0.50, 1.20): mean (0.40, 0.90).
+TEST(MeanModel, AveragesTheLinesAtTheUnionOfTheirPressuresInTheCommonRange) {
+  SpaModel a({mean_case_line(10, 0.10, 0.20, 0.01, 20), mean_case_line(30, 0.30, 0.60, 0.03, 30)},
+             "left");
+  SpaModel b({mean_case_line(20, 0.40, 1.00, 0.05, 12), mean_case_line(40, 0.60, 1.40, 0.07, 14)},
+             "right");
+  a.set_calibrated_deflection_mm(6.0);
+  b.set_calibrated_deflection_mm(8.0);
+  const SpaModel m = mean_model(a, b);
+  ASSERT_EQ(m.lines().size(), 2u);
+  const SpaLine& l20 = m.lines()[0];
+  const SpaLine& l30 = m.lines()[1];
+  EXPECT_DOUBLE_EQ(l20.pressure_kpa, 20.0);
+  EXPECT_NEAR(l20.slope_n_per_mm, 0.30, 1e-12);
+  EXPECT_NEAR(l20.intercept_n, 0.70, 1e-12);
+  EXPECT_NEAR(l20.slope_ci95_n_per_mm, 0.5 * (0.02 + 0.05), 1e-12);
+  EXPECT_NEAR(l20.intercept_ci95_n, 0.5 * (0.04 + 0.10), 1e-12);
+  EXPECT_NEAR(l20.rmse_n, 0.5 * (0.06 + 0.15), 1e-12);
+  EXPECT_EQ(l20.points_used, 12);
+  EXPECT_NEAR(l20.mean_deflection_mm, 0.5 * (2.0 + 4.0), 1e-12);
+  EXPECT_DOUBLE_EQ(l30.pressure_kpa, 30.0);
+  EXPECT_NEAR(l30.slope_n_per_mm, 0.40, 1e-12);
+  EXPECT_NEAR(l30.intercept_n, 0.90, 1e-12);
+  EXPECT_EQ(l30.points_used, 12);
+  EXPECT_DOUBLE_EQ(m.calibrated_deflection_mm(), 6.0);
+  EXPECT_EQ(m.name(), "left + right");
+  // In between, the mean model's force is the mean of the two fingers' forces: at 25 kPa and
+  // 2 mm a gives 0.25 * 2 + 0.5 = 1.0 N, b 0.45 * 2 + 1.1 = 2.0 N.
+  EXPECT_NEAR(m.force_n(2.0, 25.0), 1.5, 1e-12);
+  EXPECT_NEAR(m.force_n(2.0, 25.0), 0.5 * (a.force_n(2.0, 25.0) + b.force_n(2.0, 25.0)), 1e-12);
+}
+
+TEST(MeanModel, TwoEqualModelsGiveThatModel) {
+  const SpaModel& d = default_srt_m3064_model();
+  const SpaModel m = mean_model(d, d);
+  ASSERT_EQ(m.lines().size(), d.lines().size());
+  for (std::size_t i = 0; i < d.lines().size(); ++i) {
+    EXPECT_DOUBLE_EQ(m.lines()[i].slope_n_per_mm, d.lines()[i].slope_n_per_mm);
+    EXPECT_DOUBLE_EQ(m.lines()[i].intercept_n, d.lines()[i].intercept_n);
+    EXPECT_DOUBLE_EQ(m.lines()[i].slope_ci95_n_per_mm, d.lines()[i].slope_ci95_n_per_mm);
+  }
+  EXPECT_EQ(m.name(), d.name());
+}
+
+TEST(MeanModel, DisjointPressureRangesAreRefused) {
+  const SpaModel a({mean_case_line(10, 0.1, 0.2, 0.01, 5), mean_case_line(20, 0.2, 0.3, 0.01, 5)});
+  const SpaModel b({mean_case_line(30, 0.1, 0.2, 0.01, 5), mean_case_line(40, 0.2, 0.3, 0.01, 5)});
+  try {
+    mean_model(a, b);
+    ADD_FAILURE() << "disjoint ranges averaged";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.reason(), "NO_COMMON_PRESSURE");
+  }
+  EXPECT_THROW(mean_model(SpaModel{}, a), FailedPrecondition);
+}
+
 TEST(SpaModel, EvaluatesAndInterpolatesLinearlyInPressure) {
   const SpaModel m = two_lines();
   EXPECT_EQ(m.min_pressure_kpa(), 10.0);  // sorted on construction

@@ -117,6 +117,14 @@ struct GripperModel {
   SpaModel right;
 };
 
+/// One model for both fingers, the mean of the two (the grasp planner and loop, which drive one
+/// pressure for both, use it): at each pressure of either model inside the range both cover, the
+/// line whose slope, intercept, bounds, RMSE and centroid are the means of the two lines there
+/// (line_at); points_used the smaller count. The calibrated deflection is the smaller one. Two
+/// equal models give that model. Throws FailedPrecondition ("NO_MODEL") for an empty model,
+/// InvalidArgument ("NO_COMMON_PRESSURE") when their pressure ranges do not overlap.
+SpaModel mean_model(const SpaModel& a, const SpaModel& b);
+
 struct FitResult {
   SpaModel model;
   std::vector<RejectedPoint> rejected;
