@@ -1,5 +1,5 @@
 # The domain service without a server: Controller + mock driver + in-memory storage.
-add_executable(spg_domain_test test_controller.cpp test_grasp_range.cpp
+add_executable(spg_domain_test test_controller.cpp test_grasp_range.cpp test_finger_models.cpp
   test_online_estimate.cpp)
 target_link_libraries(spg_domain_test PRIVATE spg_domain GTest::gtest_main spg_warnings
   Threads::Threads)

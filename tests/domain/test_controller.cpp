@@ -262,7 +262,8 @@ TEST_F(DomainTest, StoredRejectedPointsAreBounded) {
 
 TEST_F(DomainTest, ErrorsEchoingHugeInputAreBounded) {
   const std::string huge(1 << 20, 'x');
-  EXPECT_EQ(reason_of([&] { ctl_->set_active_model("model-" + huge, {}); }), "MODEL_NOT_FOUND");
+  EXPECT_EQ(reason_of([&] { ctl_->set_active_model("model-" + huge, FingerSide::kBoth, {}); }),
+            "MODEL_NOT_FOUND");
   const GripperStatus s = ctl_->state();
   EXPECT_LE(s.last_error.size(), kMaxErrorMessageBytes);
   EXPECT_EQ(s.last_error.rfind("[MODEL_NOT_FOUND]", 0), 0u) << s.last_error.substr(0, 80);

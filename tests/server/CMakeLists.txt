@@ -1,6 +1,7 @@
 # Unit tests of the daemon's parts, and the Gripper service in-process over a real channel.
 add_executable(test_server_units test_config.cpp test_config_security.cpp test_storage.cpp
-  test_status.cpp test_requests.cpp test_storage_calibration.cpp test_seed.cpp)
+  test_status.cpp test_requests.cpp test_storage_calibration.cpp test_seed.cpp
+  test_finger_side.cpp)
 target_link_libraries(test_server_units PRIVATE spg_server spg_storage spg_api spg_wire GTest::gtest_main spg_warnings
   SQLite::SQLite3)
 target_compile_definitions(test_server_units PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")

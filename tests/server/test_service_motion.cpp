@@ -237,6 +237,44 @@ TEST_F(ServiceTest, FitsAModelOnTheMocksRig) {
   EXPECT_EQ(detail_of(*c2).field(), "rig_grid.deflection_step_mm");
 }
 
+TEST_F(ServiceTest, AFingerSideOutOfRangeIsInvalidSideAndChangesNothing) {
+  v1::SetActiveModelRequest q;
+  q.set_id("model-1");
+  q.set_side(static_cast<v1::FingerSide>(3));
+  v1::SpaModel m;
+  auto c = ctx();
+  const grpc::Status s = stub_->SetActiveModel(c.get(), q, &m);
+  EXPECT_EQ(s.error_code(), StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(detail_of(*c).reason(), "INVALID_SIDE");
+  EXPECT_EQ(detail_of(*c).field(), "side");
+
+  v1::FitSPAModelRequest fit;
+  fit.mutable_rig_grid();
+  fit.set_side(static_cast<v1::FingerSide>(-2));
+  v1::FitSPAModelResponse r;
+  auto c2 = ctx();
+  EXPECT_EQ(stub_->FitSPAModel(c2.get(), fit, &r).error_code(), StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(detail_of(*c2).reason(), "INVALID_SIDE");
+  EXPECT_DOUBLE_EQ(state().commanded_pressure_kpa(), 0.0);
+  EXPECT_EQ(state().left_active_model_id(), "model-1");
+  EXPECT_EQ(state().right_active_model_id(), "model-1");
+}
+
+TEST_F(ServiceTest, ARigFitForTheFingerTheRigDoesNotBlockIsFailedPrecondition) {
+  v1::FitSPAModelRequest fit;
+  fit.mutable_rig_grid();               // the study's grid, if it ran
+  fit.set_side(v1::FINGER_SIDE_RIGHT);  // the mock's rig is on the left
+  fit.set_activate(true);
+  v1::FitSPAModelResponse r;
+  auto c = ctx();
+  EXPECT_EQ(stub_->FitSPAModel(c.get(), fit, &r).error_code(), StatusCode::FAILED_PRECONDITION);
+  EXPECT_EQ(detail_of(*c).reason(), "RIG_SIDE_UNREACHABLE");
+  const auto st = state();
+  EXPECT_DOUBLE_EQ(st.commanded_pressure_kpa(), 0.0);
+  EXPECT_NEAR(st.mock_truth().true_pressure_kpa(), 0.0, 0.5);
+  EXPECT_EQ(st.right_active_model_id(), "model-1");
+}
+
 TEST_F(ServiceTest, ClosedLoopGraspByDeformation) {
   sense_ok();
   v1::GraspRequest g;

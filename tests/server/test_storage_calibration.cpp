@@ -105,22 +105,25 @@ TEST_F(CalibrationDb, ASchemaOneDatabaseIsMigratedAndKeepsItsData) {
     s.add_model(m, true);
   }
   // What a schema-1 spgd left: no calibrations table, version 1.
-  sql("DROP TABLE calibrations; UPDATE meta SET value='1' WHERE key='schema_version';");
+  sql("DROP TABLE calibrations; UPDATE meta SET value='1' WHERE key='schema_version';"
+      "UPDATE meta SET key='active_model_id' WHERE key='active_model_id_left';"
+      "DELETE FROM meta WHERE key='active_model_id_right';");
   {
     Storage s(path());
     EXPECT_EQ(s.active_model().name, "kept");
+    EXPECT_EQ(s.active_model(FingerSide::kRight).name, "kept");
     EXPECT_EQ(s.calibration_count(), 0u);
     s.add_calibration(calibration("after migration", 1000), true);
   }
   Storage s(path());
   EXPECT_EQ(s.active_calibration()->name, "after migration");
   // A newer schema than this spgd knows is refused, not used.
-  sql("UPDATE meta SET value='3' WHERE key='schema_version';");
+  sql("UPDATE meta SET value='4' WHERE key='schema_version';");
   try {
     Storage newer(path());
-    ADD_FAILURE() << "opened a schema-3 database";
+    ADD_FAILURE() << "opened a schema-4 database";
   } catch (const Unavailable& e) {
-    EXPECT_NE(std::string(e.what()).find("schema version 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("schema version 4"), std::string::npos) << e.what();
   }
 }
 

@@ -59,6 +59,7 @@ Capabilities MockDriver::capabilities() const {
   caps.camera_gives_images = c.camera == MockCamera::kImages;
   caps.has_rig = c.rig;
   caps.rig_max_deflection_mm = c.rig ? c.rig_max_deflection_mm : 0.0;
+  caps.rig_side = impl_->rig_left() ? RigSide::kLeft : RigSide::kRight;
   caps.load_cell_resolution_n = c.rig ? c.load_cell_resolution_n : 0.0;
   static const char* kObjects[] = {"no object",   "thin tube",  "slim tube",
                                    "medium tube", "thick tube", "spring"};

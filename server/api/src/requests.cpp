@@ -77,6 +77,7 @@ domain::FitCommand to_command(const v1::FitSPAModelRequest& r) {
   c.name = bounded("name", r.name());
   c.activate = r.activate();
   c.outlier_t = nonzero(r.outlier_t());
+  c.side = wire::finger_side_from_proto(r.side());
   switch (r.source_case()) {
     case v1::FitSPAModelRequest::kTableCsv:
       check_table_text("table_csv", r.table_csv());
@@ -257,6 +258,8 @@ v1::GripperState to_proto(const domain::GripperStatus& st) {
   s.set_pressure_kpa(st.pressure_kpa);
   s.set_commanded_pressure_kpa(st.commanded_pressure_kpa);
   s.set_active_model_id(st.active_model_id);
+  s.set_left_active_model_id(st.left_active_model_id);
+  s.set_right_active_model_id(st.right_active_model_id);
   s.set_latest_profile_id(st.latest_profile_id);
   s.set_driver_state(st.driver_state);
   s.set_last_error(st.last_error);

@@ -80,7 +80,8 @@ void GripperService::handle(Ctx*, const v1::GetModelRequest& q, v1::SpaModel* r)
 }
 
 void GripperService::handle(Ctx* c, const v1::SetActiveModelRequest& q, v1::SpaModel* r) {
-  *r = wire::to_proto(ctl_.set_active_model(bounded("id", q.id()), call_context(c)));
+  *r = wire::to_proto(ctl_.set_active_model(
+      bounded("id", q.id()), wire::finger_side_from_proto(q.side()), call_context(c)));
 }
 
 void GripperService::handle(Ctx*, const v1::ListProfilesRequest& q, v1::ListProfilesResponse* r) {

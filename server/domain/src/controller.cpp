@@ -176,7 +176,9 @@ GripperStatus Controller::brief_state() const {
 GripperStatus Controller::state() const {
   GripperStatus s = brief_state();
   s.gripper_id = settings_.gripper_id;
-  s.active_model_id = storage_.active_model_id().value_or("");
+  s.left_active_model_id = storage_.active_model_id(FingerSide::kLeft).value_or("");
+  s.right_active_model_id = storage_.active_model_id(FingerSide::kRight).value_or("");
+  s.active_model_id = s.left_active_model_id;
   s.latest_profile_id = storage_.latest_profile_id().value_or("");
   {
     std::lock_guard<std::mutex> lock(error_mutex_);
@@ -220,11 +222,12 @@ std::vector<StoredTemplate> Controller::import_templates(
   });
 }
 
-StoredModel Controller::set_active_model(const std::string& id, const CallContext& ctx) {
+StoredModel Controller::set_active_model(const std::string& id, FingerSide side,
+                                         const CallContext& ctx) {
   return logged("SetActiveModel", ctx, [&](Op& op) {
     if (id.empty()) throw InvalidField("id", "MISSING_ID", "id is required");
     op.result_id = id;
-    return storage_.set_active_model(id);
+    return storage_.set_active_model(id, side);
   });
 }
 

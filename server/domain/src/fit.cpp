@@ -15,6 +15,7 @@ FitOutcome Controller::fit_model(const FitCommand& command, const CallContext& c
     }
     options.cancelled = ctx.cancelled;
     const auto* grid = std::get_if<RigGrid>(&command.source);
+    if (grid) require_rig_reaches(command.side);
     const auto points =
         grid ? rig_points(*grid, ctx, op) : std::get<std::vector<CalibrationPoint>>(command.source);
     const char* field = grid ? "rig_grid" : "table";
@@ -31,11 +32,23 @@ FitOutcome Controller::fit_model(const FitCommand& command, const CallContext& c
     model.source = grid ? "rig" : "table";
     model.name = command.name.empty() ? "fit " + op.id : command.name;
     check_caller(ctx, "the fitted model");
-    model = storage_.add_model(std::move(model), command.activate, op.id);
+    model = storage_.add_model(std::move(model), command.activate, op.id, command.side);
     op.result_id = model.id;
     op.closed = true;
     return FitOutcome{std::move(model), op.id};
   });
+}
+
+void Controller::require_rig_reaches(FingerSide side) const {
+  const drivers::Capabilities caps = driver_.capabilities();
+  if (!caps.has_rig) return;  // rig_points refuses it (NO_RIG), after checking the grid
+  const FingerSide rig =
+      caps.rig_side == drivers::RigSide::kLeft ? FingerSide::kLeft : FingerSide::kRight;
+  if (side != FingerSide::kBoth && side != rig)
+    throw FailedPrecondition("RIG_SIDE_UNREACHABLE",
+                             std::string("the calibration rig blocks the ") + to_string(rig) +
+                                 " finger, not the " + to_string(side) +
+                                 " one: fit that finger from a table, or move the rig");
 }
 
 std::vector<CalibrationPoint> Controller::rig_points(const RigGrid& grid, const CallContext& ctx,

@@ -120,8 +120,10 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
     else if (!target.raw || storage_.latest_profile_id())
       stored = storage_.latest_profile();
     // The plan stays inside the pressures the active model (the closed loop's) can evaluate, so
-    // that every plan can be executed (docs/planning.md, "Model range").
-    const SpaModel spa = storage_.active_model().model;
+    // that every plan can be executed (docs/planning.md, "Model range"). One pressure drives both
+    // fingers: the loop uses the mean of the two fingers' active models.
+    const SpaModel spa = mean_model(storage_.active_model(FingerSide::kLeft).model,
+                                    storage_.active_model(FingerSide::kRight).model);
     std::optional<GraspPlanner> planner;
     if (stored) planner.emplace(stored->profile, plan_limits(spa));
 

@@ -123,6 +123,7 @@ StiffnessProfile Controller::run_sensing(const SenseCommand& command, const Call
     throw FailedPrecondition("NO_CAMERA", "the driver has no usable stereo camera calibration");
 
   const bool ramp = command.mode == SenseMode::kRamp;
+  const SpaModel mean = mean_model(model.left, model.right);  // for the live force note
   procedures::RampPlan ramp_run;
   if (ramp) ramp_run = ramp_plan(command, plan.pressures_kpa, plan.settle);
   const procedures::SweepResult sweep =
@@ -131,7 +132,7 @@ StiffnessProfile Controller::run_sensing(const SenseCommand& command, const Call
           const auto steps = static_cast<std::uint32_t>(p.steps);
           const auto k = static_cast<std::uint32_t>(std::max(0, p.step));
           motion.set_progress(k, steps);
-          if (p.frame) note_frame(*p.frame, model.left);
+          if (p.frame) note_frame(*p.frame, mean);
           if (ctx.progress) ctx.report(sweep_progress(p, op.id, steps, latest_measurement()));
           if (sink_ && (p.phase == "capture" || (ramp && p.phase == "measured")))
             sink_->operation(OpEvent::kProgress, op.id, "SenseStiffness", ctx.peer, k + 1, steps,
@@ -155,8 +156,11 @@ SenseOutcome Controller::sense(const SenseCommand& command, const CallContext& c
     if (command.mode == SenseMode::kRamp)
       (void)ramp_plan(command, sweep_pressures(command, settings_.safety),
                       settle_rule(command, settings_.sensing));
-    const StoredModel stored = storage_.active_model();
-    const GripperModel model{stored.model, stored.model};
+    // Each finger's active model (issue 11); the profile names the left one's id, and the
+    // right one's too when they differ ("<left>,<right>").
+    const StoredModel left = storage_.active_model(FingerSide::kLeft);
+    const StoredModel right = storage_.active_model(FingerSide::kRight);
+    const GripperModel model{left.model, right.model};
     StiffnessProfile profile;
     try {
       profile = run_sensing(command, ctx, op, model);
@@ -169,7 +173,7 @@ SenseOutcome Controller::sense(const SenseCommand& command, const CallContext& c
     StoredProfile out;
     out.classification = classify(profile, templates);
     out.profile = std::move(profile);
-    out.model_id = stored.id;
+    out.model_id = left.id == right.id ? left.id : left.id + "," + right.id;
     out.name = command.name;
     check_caller(ctx, "the profile");
     out = storage_.add_profile(std::move(out), op.id);

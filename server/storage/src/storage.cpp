@@ -13,7 +13,19 @@ namespace spg::storage {
 namespace {
 
 /// 1: models, profiles, templates, operations. 2: + camera calibrations (migrated from 1).
-constexpr int kSchemaVersion = 2;
+/// 3: an active model per finger, meta keys 'active_model_id_left' / '_right' (migrated from 1
+/// and 2: the one 'active_model_id' becomes both fingers').
+constexpr int kSchemaVersion = 3;
+
+/// Migration of the active model to per-finger keys (versions 1 and 2 -> 3); the old key goes
+/// once its value is copied. Nothing else changes.
+const char* const kMigrateActiveModelV3 = R"sql(
+INSERT OR REPLACE INTO meta(key, value)
+  SELECT 'active_model_id_left', value FROM meta WHERE key='active_model_id';
+INSERT OR REPLACE INTO meta(key, value)
+  SELECT 'active_model_id_right', value FROM meta WHERE key='active_model_id';
+DELETE FROM meta WHERE key='active_model_id';
+)sql";
 
 const char* const kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -189,7 +201,9 @@ Storage::Storage(const std::string& path) {
     Stmt get(db_, "SELECT value FROM meta WHERE key='schema_version'");
     if (get.step()) {
       const std::string version = get.text(0);
-      if (version == "1") {  // migration 1 -> 2: the calibrations table (created above)
+      if (version == "1" || version == "2") {
+        // 1 -> 2: the calibrations table (created above); 2 -> 3: per-finger active models.
+        exec(db_, kMigrateActiveModelV3);
         Stmt up(db_, "UPDATE meta SET value=? WHERE key='schema_version'");
         up.bind(1, std::to_string(kSchemaVersion)).run();
       } else if (version != std::to_string(kSchemaVersion)) {
@@ -223,9 +237,12 @@ sqlite3_stmt* Storage::prepared(const char* sql) const {
 }
 
 void Storage::load_cache_locked() {
-  Stmt act(db_, "SELECT value FROM meta WHERE key='active_model_id'");
-  active_model_id_.reset();
-  if (act.step()) active_model_id_ = act.text(0);
+  Stmt left(db_, "SELECT value FROM meta WHERE key='active_model_id_left'");
+  active_left_id_.reset();
+  if (left.step()) active_left_id_ = left.text(0);
+  Stmt right(db_, "SELECT value FROM meta WHERE key='active_model_id_right'");
+  active_right_id_.reset();
+  if (right.step()) active_right_id_ = right.text(0);
   Stmt cal(db_, "SELECT value FROM meta WHERE key='active_calibration_id'");
   active_calibration_id_.reset();
   if (cal.step()) active_calibration_id_ = cal.text(0);
@@ -275,9 +292,15 @@ void close_ok(sqlite3* db, const std::string& operation_id, const std::string& r
   up.bind(1, now_unix_ms()).bind(2, result_id).bind(3, parse_id(operation_id, "op-")).run();
 }
 
-void set_active(sqlite3* db, const std::string& id) {
-  Stmt act(db, "INSERT OR REPLACE INTO meta(key, value) VALUES('active_model_id', ?)");
-  act.bind(1, id).run();
+void set_active(sqlite3* db, const std::string& id, FingerSide side) {
+  if (side != FingerSide::kRight) {
+    Stmt act(db, "INSERT OR REPLACE INTO meta(key, value) VALUES('active_model_id_left', ?)");
+    act.bind(1, id).run();
+  }
+  if (side != FingerSide::kLeft) {
+    Stmt act(db, "INSERT OR REPLACE INTO meta(key, value) VALUES('active_model_id_right', ?)");
+    act.bind(1, id).run();
+  }
 }
 
 StoredModel decode_model(const std::string& blob) {
@@ -293,7 +316,7 @@ bool Storage::seed_if_new(StoredModel model, const std::vector<StoredTemplate>& 
   if (seeded.step()) return false;
   const std::int64_t now = now_unix_ms();
   const StoredModel stored = insert_model(db_, std::move(model), now);
-  set_active(db_, stored.id);
+  set_active(db_, stored.id, FingerSide::kBoth);
   for (auto t : templates) {
     t.created_unix_ms = now;
     put_template(db_, t);
@@ -301,18 +324,28 @@ bool Storage::seed_if_new(StoredModel model, const std::vector<StoredTemplate>& 
   Stmt mark(db_, "INSERT INTO meta(key, value) VALUES('seeded', '1')");
   mark.run();
   tx.commit();
-  active_model_id_ = stored.id;
+  set_active_cache_locked(stored.id, FingerSide::kBoth);
   return true;
 }
 
-StoredModel Storage::add_model(StoredModel model, bool activate, const std::string& operation_id) {
+bool Storage::is_active_locked(const std::string& id) const {
+  return active_left_id_ == id || active_right_id_ == id;
+}
+
+void Storage::set_active_cache_locked(const std::string& id, FingerSide side) {
+  if (side != FingerSide::kRight) active_left_id_ = id;
+  if (side != FingerSide::kLeft) active_right_id_ = id;
+}
+
+StoredModel Storage::add_model(StoredModel model, bool activate, const std::string& operation_id,
+                               FingerSide side) {
   std::lock_guard<std::mutex> lock(mutex_);
   Tx tx(db_);
   StoredModel stored = insert_model(db_, std::move(model), now_unix_ms());
-  if (activate) set_active(db_, stored.id);
+  if (activate) set_active(db_, stored.id, side);
   close_ok(db_, operation_id, stored.id);
   tx.commit();
-  if (activate) active_model_id_ = stored.id;
+  if (activate) set_active_cache_locked(stored.id, side);
   stored.active = activate;
   return stored;
 }
@@ -322,7 +355,7 @@ StoredModel Storage::get_model_locked(const std::string& id) const {
   get.bind(1, parse_id(id, "model-"));
   if (!get.step()) throw NotFound("MODEL_NOT_FOUND", "no model '" + id + "'");
   StoredModel m = decode_model(get.text(0));
-  m.active = active_model_id_ == m.id;
+  m.active = is_active_locked(m.id);
   return m;
 }
 
@@ -341,7 +374,7 @@ Page<StoredModel> Storage::list_models(const PageRequest& page) const {
   while (all.step()) {
     last = all.int64(0);
     StoredModel m = decode_model(all.text(1));
-    m.active = active_model_id_ == m.id;
+    m.active = is_active_locked(m.id);
     m.rejected.clear();
     out.items.push_back(std::move(m));
   }
@@ -349,24 +382,30 @@ Page<StoredModel> Storage::list_models(const PageRequest& page) const {
   return out;
 }
 
-std::optional<std::string> Storage::active_model_id() const {
+std::optional<std::string> Storage::active_model_id(FingerSide side) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return active_model_id_;
+  return side == FingerSide::kRight ? active_right_id_ : active_left_id_;
 }
 
-StoredModel Storage::active_model() const {
+StoredModel Storage::active_model(FingerSide side) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!active_model_id_) throw FailedPrecondition("NO_ACTIVE_MODEL", "no SPA model is active");
-  return get_model_locked(*active_model_id_);
+  const auto& id = side == FingerSide::kRight ? active_right_id_ : active_left_id_;
+  if (!id)
+    throw FailedPrecondition(
+        "NO_ACTIVE_MODEL",
+        std::string("no SPA model is active for the ") +
+            domain::to_string(side == FingerSide::kRight ? FingerSide::kRight : FingerSide::kLeft) +
+            " finger");
+  return get_model_locked(*id);
 }
 
-StoredModel Storage::set_active_model(const std::string& id) {
+StoredModel Storage::set_active_model(const std::string& id, FingerSide side) {
   std::lock_guard<std::mutex> lock(mutex_);
   Tx tx(db_);
   StoredModel m = get_model_locked(id);  // NotFound for an unknown or non-canonical id
-  set_active(db_, m.id);
+  set_active(db_, m.id, side);
   tx.commit();
-  active_model_id_ = m.id;
+  set_active_cache_locked(m.id, side);
   m.active = true;
   return m;
 }

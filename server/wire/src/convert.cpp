@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "spg/core/error.hpp"
+
 namespace spg::wire {
 
 v1::SpaLine to_proto(const SpaLine& l) {
@@ -310,6 +312,33 @@ v1::Operation to_proto(const domain::OperationRecord& o) {
   p.set_message(o.message);
   p.set_result_id(o.result_id);
   return p;
+}
+
+domain::FingerSide finger_side_from_proto(int side, const std::string& field) {
+  switch (side) {
+    case v1::FINGER_SIDE_UNSPECIFIED:
+      return domain::FingerSide::kBoth;
+    case v1::FINGER_SIDE_LEFT:
+      return domain::FingerSide::kLeft;
+    case v1::FINGER_SIDE_RIGHT:
+      return domain::FingerSide::kRight;
+    default:
+      throw InvalidField(
+          field, "INVALID_SIDE",
+          field + " " + std::to_string(side) + " is not a FingerSide (0 both, 1 left, 2 right)");
+  }
+}
+
+v1::FingerSide to_proto(domain::FingerSide side) {
+  switch (side) {
+    case domain::FingerSide::kLeft:
+      return v1::FINGER_SIDE_LEFT;
+    case domain::FingerSide::kRight:
+      return v1::FINGER_SIDE_RIGHT;
+    case domain::FingerSide::kBoth:
+      break;
+  }
+  return v1::FINGER_SIDE_UNSPECIFIED;
 }
 
 }  // namespace spg::wire

@@ -85,6 +85,9 @@ struct Result {
   static Result failure(Status s) { return {std::move(s), T{}}; }
 };
 
+/// The finger a calibration rig blocks (its stage and load cell are on that side only).
+enum class RigSide { kLeft, kRight };
+
 struct Capabilities {
   double min_pressure_kpa = 0.0;  ///< device range
   double max_pressure_kpa = 100.0;
@@ -94,6 +97,7 @@ struct Capabilities {
   bool camera_gives_images = false;  ///< frames carry images (else observations only)
   bool has_rig = false;
   double rig_max_deflection_mm = 0.0;  ///< largest deflection the rig stage can impose
+  RigSide rig_side = RigSide::kLeft;   ///< the finger the rig blocks (has_rig only)
   double load_cell_resolution_n = 0.0;
   std::string description;  ///< human: "mock: medium tube, observations"
 };

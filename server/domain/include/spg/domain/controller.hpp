@@ -52,7 +52,8 @@ class Controller {
   GraspResult grasp(const GraspCommand& command, const CallContext& ctx);
   ReleaseResult release(const CallContext& ctx);
   StopResult stop(const CallContext& ctx);
-  StoredModel set_active_model(const std::string& id, const CallContext& ctx);
+  /// Makes the model the active one of `side` (kBoth: of both fingers).
+  StoredModel set_active_model(const std::string& id, FingerSide side, const CallContext& ctx);
   std::vector<StoredTemplate> import_templates(const std::vector<StiffnessTemplate>& templates,
                                                bool replace, const CallContext& ctx);
   void delete_model(const std::string& id, const CallContext& ctx);
@@ -118,6 +119,9 @@ class Controller {
   /// The pressure range a motion may command: safety limits within the driver's.
   double min_pressure_kpa() const;
   double max_pressure_kpa() const;
+  /// Throws FailedPrecondition RIG_SIDE_UNREACHABLE when the driver's rig does not block `side`
+  /// (kBoth: the rig's side serves both, as before per-finger models). Without a rig: nothing.
+  void require_rig_reaches(FingerSide side) const;
   std::vector<CalibrationPoint> rig_points(const RigGrid& grid, const CallContext& ctx,
                                            const Op& op);
   std::vector<vision::StereoImages> capture_views(const CameraCaptureViews& capture,

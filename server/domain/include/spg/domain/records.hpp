@@ -12,6 +12,22 @@
 
 namespace spg::domain {
 
+/// A finger of the gripper, or both (issue 11: a model per finger). kBoth is what a request
+/// without a side means: both fingers, the behaviour from before per-finger models.
+enum class FingerSide { kBoth, kLeft, kRight };
+
+inline const char* to_string(FingerSide side) noexcept {
+  switch (side) {
+    case FingerSide::kLeft:
+      return "left";
+    case FingerSide::kRight:
+      return "right";
+    case FingerSide::kBoth:
+      break;
+  }
+  return "both";
+}
+
 /// A stored model keeps at most this many rejected points (the rest are counted).
 inline constexpr std::size_t kMaxStoredRejected = 1000;
 
@@ -23,7 +39,7 @@ struct StoredModel {
   std::vector<RejectedPoint> rejected;  ///< points left out of the fit (at most kMaxStoredRejected)
   std::uint32_t rejected_omitted = 0;   ///< further rejected points, counted but not kept
   std::int64_t created_unix_ms = 0;
-  bool active = false;
+  bool active = false;  ///< active on at least one finger
 };
 
 struct StoredProfile {

@@ -62,6 +62,9 @@ struct FitCommand {
   std::string name;  ///< empty: "fit <operation id>"
   bool activate = false;
   std::optional<double> outlier_t;
+  /// The finger the model is for (activate makes it that finger's active model). A rig fit must
+  /// be for the side the rig blocks, or kBoth: FailedPrecondition RIG_SIDE_UNREACHABLE.
+  FingerSide side = FingerSide::kBoth;
 };
 
 struct FitOutcome {
@@ -167,7 +170,9 @@ struct GripperStatus {
   std::string operation_id;
   double pressure_kpa = drivers::kNaN;
   double commanded_pressure_kpa = 0.0;
-  std::string active_model_id;
+  std::string active_model_id;  ///< the left finger's (== left_active_model_id)
+  std::string left_active_model_id;
+  std::string right_active_model_id;
   std::string latest_profile_id;
   std::string driver_state;
   std::string last_error;

@@ -1,6 +1,7 @@
 #pragma once
 // Persistent store of spgd: SQLite (WAL) with models, profiles, templates, camera calibrations
-// and the operation log (schema version 2; a version-1 database is migrated on open).
+// and the operation log (schema version 3; a version-1 or -2 database is migrated on open: its one
+// active model becomes the active model of both fingers).
 // Items are kept as serialised spg.v1 messages plus indexed columns, but the API speaks the
 // domain's records (spg/domain/records.hpp). Every write is one transaction: a failed write leaves
 // the stored data as it was. Thread safe (one connection, serialised by a mutex). The active model
@@ -26,6 +27,7 @@ struct sqlite3_stmt;
 
 namespace spg::storage {
 
+using domain::FingerSide;
 using domain::OperationRecord;
 using domain::Page;
 using domain::PageRequest;
@@ -53,15 +55,19 @@ class Storage {
 
   // Models. get/set_active/delete throw spg::NotFound("MODEL_NOT_FOUND").
   /// With `operation_id`, that operation is closed OK with the new model's id in the same
-  /// transaction: a daemon killed at any moment leaves either both or neither.
-  StoredModel add_model(StoredModel model, bool activate, const std::string& operation_id = {});
+  /// transaction: a daemon killed at any moment leaves either both or neither. `activate` makes
+  /// it the active model of `side` (kBoth: of both fingers).
+  StoredModel add_model(StoredModel model, bool activate, const std::string& operation_id = {},
+                        FingerSide side = FingerSide::kBoth);
   StoredModel get_model(const std::string& id) const;
   Page<StoredModel> list_models(const PageRequest& page) const;  ///< without rejected points
+  /// The active model of a finger (each finger has one; kBoth reads the left finger's).
   /// Throws spg::FailedPrecondition("NO_ACTIVE_MODEL").
-  StoredModel active_model() const;
-  std::optional<std::string> active_model_id() const;
-  StoredModel set_active_model(const std::string& id);
-  /// Refuses the active model: FailedPrecondition("MODEL_ACTIVE").
+  StoredModel active_model(FingerSide side = FingerSide::kLeft) const;
+  std::optional<std::string> active_model_id(FingerSide side = FingerSide::kLeft) const;
+  /// Makes the model the active one of `side` only; kBoth: of both fingers.
+  StoredModel set_active_model(const std::string& id, FingerSide side = FingerSide::kBoth);
+  /// Refuses a model active on either finger: FailedPrecondition("MODEL_ACTIVE").
   void delete_model(const std::string& id);
 
   // Profiles. get/delete throw NotFound("PROFILE_NOT_FOUND"); latest throws
@@ -115,12 +121,15 @@ class Storage {
   class Tx;
   void load_cache_locked();
   StoredModel get_model_locked(const std::string& id) const;
+  bool is_active_locked(const std::string& id) const;
+  void set_active_cache_locked(const std::string& id, FingerSide side);
   /// The prepared statement of `sql` (a string literal: its address is the key), reused.
   sqlite3_stmt* prepared(const char* sql) const;
 
   mutable std::mutex mutex_;
   sqlite3* db_ = nullptr;
-  std::optional<std::string> active_model_id_;           ///< cache, written under mutex_
+  std::optional<std::string> active_left_id_;            ///< cache, written under mutex_
+  std::optional<std::string> active_right_id_;           ///< cache, written under mutex_
   std::optional<std::string> latest_profile_id_;         ///< cache, written under mutex_
   std::shared_ptr<const StoredProfile> latest_profile_;  ///< cache of that record
   std::optional<std::string> active_calibration_id_;     ///< cache, written under mutex_

@@ -3,6 +3,7 @@
 // storage (its blobs are spg.v1 messages) and the gRPC layer. Both directions where stored
 // messages are read again.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "spg/core/classify.hpp"
@@ -45,6 +46,11 @@ domain::StoredProfile stored_profile_from_proto(const v1::StiffnessProfile& prof
 v1::StiffnessTemplate to_proto(const domain::StoredTemplate& tmpl);
 domain::StoredTemplate stored_template_from_proto(const v1::StiffnessTemplate& tmpl);
 v1::Operation to_proto(const domain::OperationRecord& op);
+
+/// A request's finger side (the raw enum number: proto3 keeps unknown values). UNSPECIFIED is
+/// both fingers. Throws InvalidField(field, "INVALID_SIDE") for a value out of range.
+domain::FingerSide finger_side_from_proto(int side, const std::string& field = "side");
+v1::FingerSide to_proto(domain::FingerSide side);
 
 /// Timestamp <-> Unix milliseconds.
 void set_time(google::protobuf::Timestamp* t, std::int64_t unix_ms);
