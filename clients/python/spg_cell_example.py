@@ -121,6 +121,9 @@ def main():
         info = client.info()
         print(f"spgd {info.daemon_version} ({info.api_version}), gripper {info.gripper_id}, "
               f"driver {info.driver_kind}")
+        state = client.state()
+        print(f"active SPA models: left {state.left_active_model_id or '-'}, "
+              f"right {state.right_active_model_id or '-'}")
         if args.lease:
             try:
                 lease = Lease(client.stub, lease_pb2, metadata, args.timeout)

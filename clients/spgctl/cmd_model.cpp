@@ -15,7 +15,21 @@ struct FitArgs {
   std::string name;
   bool activate = false;
   double outlier_t = 0.0;
+  std::string side = "both";
 };
+
+/// --side: which finger a model is for (both: the two, as before per-finger models).
+CLI::Option* add_side_option(CLI::App* cmd, std::string& side, const char* what) {
+  return cmd->add_option("--side", side, what)
+      ->check(CLI::IsMember({"left", "right", "both"}))
+      ->capture_default_str();
+}
+
+v1::FingerSide side_of(const std::string& side) {
+  if (side == "left") return v1::FINGER_SIDE_LEFT;
+  if (side == "right") return v1::FINGER_SIDE_RIGHT;
+  return v1::FINGER_SIDE_UNSPECIFIED;
+}
 
 void fit(Context& ctx, const FitArgs& a) {
   v1::FitSPAModelRequest request;
@@ -33,6 +47,7 @@ void fit(Context& ctx, const FitArgs& a) {
   request.set_name(a.name);
   request.set_activate(a.activate);
   request.set_outlier_t(a.outlier_t);
+  request.set_side(side_of(a.side));
   // The rig runs point by point: follow it (FitSPAModelStream).
   const auto r =
       a.rig ? ctx.client().fit_model(request, ctx.progress()) : ctx.client().fit_model(request);
@@ -64,6 +79,9 @@ void add_model_commands(CLI::App& app, Context& ctx) {
   fit_cmd->add_flag("--activate", a->activate, "make the new model the active one");
   fit_cmd->add_option("--outlier-t", a->outlier_t,
                       "outlier threshold (studentized residual), 0: server default");
+  add_side_option(fit_cmd, a->side,
+                  "the finger the model is for (--activate: its active model); a --rig fit only "
+                  "for the rig's side or both");
   fit_cmd->callback([&ctx, a, table, rig] {
     if (table->count() == 0 && rig->count() == 0) {
       throw UsageError("fit-model: give --table or --rig");
@@ -93,9 +111,14 @@ void add_model_commands(CLI::App& app, Context& ctx) {
   });
   auto* act = models->add_subcommand("activate", "make a model the active one");
   act->add_option("id", *id, "model id")->required();
-  act->callback([&ctx, id] {
-    const auto m = ctx.client().set_active_model(*id);
-    ctx.print(m, [&] { ctx.out << "active model: " << m.id() << '\n'; });
+  auto side = std::make_shared<std::string>("both");
+  add_side_option(act, *side, "the finger whose active model it becomes");
+  act->callback([&ctx, id, side] {
+    const auto m = ctx.client().set_active_model(*id, side_of(*side));
+    ctx.print(m, [&] {
+      ctx.out << "active model (" << *side << (*side == "both" ? " fingers" : " finger")
+              << "): " << m.id() << '\n';
+    });
   });
 }
 

@@ -40,6 +40,8 @@ void print_state(std::ostream& out, const v1::GripperState& s) {
   f.add("pressure_kpa",
         num(s.pressure_kpa(), 2) + "  (commanded " + num(s.commanded_pressure_kpa(), 2) + ")");
   f.add("active_model", s.active_model_id().empty() ? "-" : s.active_model_id());
+  f.add("left_model", s.left_active_model_id().empty() ? "-" : s.left_active_model_id());
+  f.add("right_model", s.right_active_model_id().empty() ? "-" : s.right_active_model_id());
   f.add("latest_profile", s.latest_profile_id().empty() ? "-" : s.latest_profile_id());
   f.add("driver_state", s.driver_state());
   if (!s.last_error().empty()) f.add("last_error", s.last_error());

@@ -51,6 +51,28 @@ TEST(SpgctlArgs, MissingOrUnknownSubcommandIsAUsageError) {
   EXPECT_EQ(spgctl({"models", "activate"}).code, spg::ctl::kExitUsage);
 }
 
+TEST(SpgctlArgs, ABadSideIsAUsageErrorThatNeverReachesTheServer) {
+  // Nothing listens on port 1: a call that went out would end UNAVAILABLE, not as usage.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"fit-model", "--table", "x.csv", "--side", "middle"},
+        std::vector<std::string>{"fit-model", "--rig", "--side", "LEFT"},
+        std::vector<std::string>{"models", "activate", "model-1", "--side", ""},
+        std::vector<std::string>{"models", "activate", "model-1", "--side", "2"}}) {
+    const auto r = spgctl(args);
+    EXPECT_EQ(r.code, spg::ctl::kExitUsage) << args.back() << ": " << r.err;
+    EXPECT_NE(r.err.find("--side"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("UNAVAILABLE"), std::string::npos) << r.err;
+  }
+  // A good side passes the parser: the call goes out and fails on the missing server.
+  for (const char* side : {"left", "right", "both"}) {
+    const auto r = spgctl({"models", "activate", "model-1", "--side", side});
+    EXPECT_NE(r.code, spg::ctl::kExitUsage) << side << ": " << r.err;
+    EXPECT_NE(r.err.find("UNAVAILABLE"), std::string::npos) << side << ": " << r.err;
+  }
+  const auto help = spgctl({"models", "activate", "--help"});
+  EXPECT_NE(help.out.find("--side"), std::string::npos);
+}
+
 TEST(SpgctlArgs, GraspTargetsAreMutuallyExclusiveAndOneIsRequired) {
   auto r = spgctl({"grasp", "--force", "1", "--pressure", "30"});
   EXPECT_EQ(r.code, spg::ctl::kExitUsage);

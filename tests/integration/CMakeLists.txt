@@ -15,7 +15,7 @@ target_link_libraries(spg_integration_harness PUBLIC spg::test_support spg_clien
   GTest::gtest PRIVATE spg_warnings SQLite::SQLite3)
 
 set(SPG_INTEGRATION_TESTS job_client job_spgctl errors lifecycle python_example python_client
-  progress_spgctl kill9)
+  progress_spgctl kill9 fingers)
 foreach(name ${SPG_INTEGRATION_TESTS})
   add_executable(spg_it_${name} test_${name}.cpp)
   target_link_libraries(spg_it_${name} PRIVATE spg_integration_harness GTest::gtest_main

@@ -70,6 +70,12 @@ TEST(PythonClient, PackageFollowsProgressAndRaisesTypedErrors) {
   const auto steps = static_cast<unsigned>(f.at("profile_steps").number_value());
   EXPECT_EQ(steps, 11u);  // the study's sweep 0, 10, ..., 100 kPa
   EXPECT_EQ(f.at("latest_profile_id").string_value(), f.at("profile_id").string_value());
+  // SetActiveModel with a side: only the right finger's changed (to the same model here), both
+  // ids reported; a bad side raised ValueError before any call.
+  EXPECT_EQ(f.at("left_before").string_value(), "model-1");
+  EXPECT_EQ(f.at("right_after").string_value(), "model-1");
+  EXPECT_EQ(f.at("left_after").string_value(), "model-1");
+  EXPECT_EQ(f.at("bad_side").string_value(), "ValueError");
   // One "measured" event per sweep step, in order, each with the step's pressure.
   std::vector<unsigned> measured;
   for (const auto& v : f.at("progress").list_value().values()) {

@@ -26,6 +26,11 @@ Equilibrium MockTruth::at(double pressure_kpa) const {
   e.deflection_mm = 0.5 * (l.deflection_mm + r.deflection_mm);
   e.deformation_mm = 0.5 * (l.deformation_mm + r.deformation_mm);
   e.force_n = 0.5 * (l.force_n + r.force_n);
+  e.left_force_n = l.force_n;
+  e.right_force_n = r.force_n;
+  e.left_deformation_mm = l.deformation_mm;
+  e.right_deformation_mm = r.deformation_mm;
+  e.stiffness_n_per_mm = 0.5 * (l.stiffness_n_per_mm + r.stiffness_n_per_mm);
   e.touching = l.touching && r.touching;
   return e;
 }

@@ -22,7 +22,12 @@ struct Equilibrium {
   double force_n = 0.0;         ///< mean of the sides' tip forces (= object force when touching)
   double left_deflection_mm = 0.0;
   double right_deflection_mm = 0.0;
-  bool touching = false;  ///< both sides touch the object
+  double left_force_n = 0.0;  ///< each side's tip force (unequal fingers: unequal forces)
+  double right_force_n = 0.0;
+  double left_deformation_mm = 0.0;
+  double right_deformation_mm = 0.0;
+  double stiffness_n_per_mm = 0.0;  ///< mean of the sides' static object stiffness
+  bool touching = false;            ///< both sides touch the object
 };
 
 class MockTruth {

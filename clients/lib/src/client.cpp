@@ -170,9 +170,10 @@ v1::SpaModel Client::get_model(const std::string& id) const {
   request.set_id(id);
   return SPG_CALL(SpaModel, GetModel, request);
 }
-v1::SpaModel Client::set_active_model(const std::string& id) const {
+v1::SpaModel Client::set_active_model(const std::string& id, v1::FingerSide side) const {
   v1::SetActiveModelRequest request;
   request.set_id(id);
+  request.set_side(side);
   return SPG_CALL(SpaModel, SetActiveModel, request);
 }
 v1::ListProfilesResponse Client::list_profiles(unsigned limit) const {

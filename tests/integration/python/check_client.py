@@ -21,6 +21,19 @@ def main():
         out["progress"] = [{"phase": e.phase, "step": e.step, "steps": e.steps,
                             "pressure_kpa": e.pressure_kpa, "operation": e.operation,
                             "operation_id": e.operation_id} for e in events]
+        # A model per finger: set the right finger's only, then both again; a bad side never
+        # leaves the client.
+        state = client.state()
+        out["left_before"] = state.left_active_model_id
+        client.set_active_model(state.left_active_model_id, side="right")
+        try:
+            client.set_active_model(state.left_active_model_id, side="middle")
+            out["bad_side"] = "sent"
+        except ValueError:
+            out["bad_side"] = "ValueError"
+        after = client.state()
+        out["right_after"] = after.right_active_model_id
+        out["left_after"] = after.left_active_model_id
         ops = client.list_profiles().profiles
         out["latest_profile_id"] = ops[0].id if ops else ""
         try:

@@ -11,6 +11,18 @@ Progress = progress_pb2.OperationProgress
 ProgressFn = Callable[[Progress], None]
 
 
+_SIDES = {"both": gripper_pb2.FINGER_SIDE_UNSPECIFIED, "left": gripper_pb2.FINGER_SIDE_LEFT,
+          "right": gripper_pb2.FINGER_SIDE_RIGHT}
+
+
+def finger_side(side: str) -> int:
+    """spg.v1.FingerSide of "left", "right" or "both" (both fingers: UNSPECIFIED)."""
+    try:
+        return _SIDES[side]
+    except KeyError:
+        raise ValueError(f"side must be one of left, right, both; got {side!r}") from None
+
+
 class Client:
     """One channel to spgd; every call has the client's timeout (seconds) as its deadline.
 
@@ -113,19 +125,28 @@ class Client:
             return self._follow("GraspStream", request, progress)
         return self._call("Grasp", request)
 
-    def fit_table(self, table_csv: str, name: str = "",
-                  activate: bool = False) -> gripper_pb2.FitSPAModelResponse:
+    # side: the finger the model is for, "left", "right" or "both" (activate makes it that
+    # finger's active model). A rig fit only for the side the rig blocks, or both.
+    def fit_table(self, table_csv: str, name: str = "", activate: bool = False,
+                  side: str = "both") -> gripper_pb2.FitSPAModelResponse:
         return self._call("FitSPAModel", gripper_pb2.FitSPAModelRequest(
-            table_csv=table_csv, name=name, activate=activate))
+            table_csv=table_csv, name=name, activate=activate, side=finger_side(side)))
 
     def fit_rig(self, name: str = "", activate: bool = False,
                 grid: Optional[gripper_pb2.RigGrid] = None,
-                progress: Optional[ProgressFn] = None) -> gripper_pb2.FitSPAModelResponse:
+                progress: Optional[ProgressFn] = None,
+                side: str = "both") -> gripper_pb2.FitSPAModelResponse:
         request = gripper_pb2.FitSPAModelRequest(rig_grid=grid or gripper_pb2.RigGrid(),
-                                                 name=name, activate=activate)
+                                                 name=name, activate=activate,
+                                                 side=finger_side(side))
         if progress:
             return self._follow("FitSPAModelStream", request, progress)
         return self._call("FitSPAModel", request)
+
+    def set_active_model(self, model_id: str, side: str = "both"):
+        """Makes the model the active one of one finger ("left", "right") or of both."""
+        return self._call("SetActiveModel", gripper_pb2.SetActiveModelRequest(
+            id=model_id, side=finger_side(side)))
 
     def release(self) -> gripper_pb2.ReleaseResponse:
         return self._call("Release", gripper_pb2.ReleaseRequest())

@@ -108,7 +108,10 @@ class Client {
   v1::ListModelsResponse list_models() const;
   /// Empty id: the active model.
   v1::SpaModel get_model(const std::string& id = {}) const;
-  v1::SpaModel set_active_model(const std::string& id) const;
+  /// Makes the model the active one of `side` (UNSPECIFIED: both fingers). A FitSPAModelRequest
+  /// carries its side in the request (set_side).
+  v1::SpaModel set_active_model(const std::string& id,
+                                v1::FingerSide side = v1::FINGER_SIDE_UNSPECIFIED) const;
   /// limit 0: all, newest first.
   v1::ListProfilesResponse list_profiles(unsigned limit = 0) const;
   /// Empty id: the latest profile.
