@@ -94,6 +94,20 @@ TEST_P(JobSpgctl, FitSenseClassifyGraspPlotRelease) {
     EXPECT_EQ(r.exit_code, 0) << Spgctl::join(args) << ": " << r.err;
     EXPECT_FALSE(r.out.empty()) << Spgctl::join(args);
   }
+  // A model per finger: the built-in model-1 for the right finger only; state shows both.
+  const auto act = ctl.run({"models", "activate", "model-1", "--side", "right"}, false);
+  EXPECT_EQ(act.exit_code, 0) << act.err;
+  EXPECT_NE(act.out.find("active model (right finger): model-1"), std::string::npos) << act.out;
+  const auto st = ctl.run({"state"}, false);
+  EXPECT_NE(st.out.find("left_model"), std::string::npos) << st.out;
+  EXPECT_NE(st.out.find(fit.model().id()), std::string::npos) << st.out;
+  const auto at = st.out.find("right_model");
+  ASSERT_NE(at, std::string::npos) << st.out;
+  EXPECT_NE(st.out.substr(at, st.out.find('\n', at) - at).find("model-1"), std::string::npos)
+      << st.out;
+  const auto json_state = ctl.call<v1::GetStateResponse>({"state"});
+  EXPECT_EQ(json_state.state().left_active_model_id(), fit.model().id());
+  EXPECT_EQ(json_state.state().right_active_model_id(), "model-1");
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }
 
