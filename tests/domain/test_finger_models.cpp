@@ -150,4 +150,27 @@ TEST_F(FingerModelsDomain, SensingNamesBothModelsWhenTheFingersDiffer) {
   EXPECT_EQ(ctl_->sense(sense, {}).profile.model_id, right.id);
 }
 
+TEST_F(FingerModelsDomain, GraspRefusesFingerModelsWithoutACommonPressure) {
+  start("left");
+  // The right finger calibrated only at 110 and 120 kPa, the left (built-in) at 10..100 kPa.
+  FitCommand fit;
+  std::vector<CalibrationPoint> points;
+  for (double p : {110.0, 120.0})
+    for (double d : {1.0, 2.0, 3.0, 4.0}) points.push_back({d, p, 1.0 + 0.1 * d + 0.001 * p});
+  fit.source = points;
+  fit.activate = true;
+  fit.side = FingerSide::kRight;
+  ctl_->fit_model(fit, {});
+  GraspCommand grasp;
+  grasp.target = PressureTarget{30.0};
+  grasp.dry_run = true;
+  try {
+    ctl_->grasp(grasp, {});
+    ADD_FAILURE() << "planned with models that share no pressure";
+  } catch (const FailedPrecondition& e) {
+    EXPECT_EQ(e.reason(), "NO_COMMON_PRESSURE") << e.what();
+  }
+  EXPECT_DOUBLE_EQ(driver_->truth().commanded_kpa, 0.0);
+}
+
 }  // namespace

@@ -106,6 +106,18 @@ std::optional<StoredProfile> Controller::revise_profile(
   return out;
 }
 
+SpaModel Controller::fingers_mean_model() const {
+  const StoredModel left = storage_.active_model(FingerSide::kLeft);
+  const StoredModel right = storage_.active_model(FingerSide::kRight);
+  try {
+    return mean_model(left.model, right.model);
+  } catch (const InvalidArgument& e) {
+    throw FailedPrecondition(e.reason(), "the fingers' active models " + left.id + " and " +
+                                             right.id +
+                                             " cannot be averaged for one pressure: " + e.what());
+  }
+}
+
 GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ctx) {
   // A plan stores nothing: its log row is written once, at its end.
   return logged("Grasp", ctx, command.dry_run, [&](Op& op) {
@@ -122,8 +134,7 @@ GraspResult Controller::grasp(const GraspCommand& command, const CallContext& ct
     // The plan stays inside the pressures the active model (the closed loop's) can evaluate, so
     // that every plan can be executed (docs/planning.md, "Model range"). One pressure drives both
     // fingers: the loop uses the mean of the two fingers' active models.
-    const SpaModel spa = mean_model(storage_.active_model(FingerSide::kLeft).model,
-                                    storage_.active_model(FingerSide::kRight).model);
+    const SpaModel spa = fingers_mean_model();
     std::optional<GraspPlanner> planner;
     if (stored) planner.emplace(stored->profile, plan_limits(spa));
 

@@ -123,7 +123,13 @@ StiffnessProfile Controller::run_sensing(const SenseCommand& command, const Call
     throw FailedPrecondition("NO_CAMERA", "the driver has no usable stereo camera calibration");
 
   const bool ramp = command.mode == SenseMode::kRamp;
-  const SpaModel mean = mean_model(model.left, model.right);  // for the live force note
+  // The live force note (one force for both tips) uses the fingers' mean model; with models
+  // that share no pressure (sensing then rejects the steps) the left one.
+  SpaModel mean = model.left;
+  try {
+    mean = mean_model(model.left, model.right);
+  } catch (const InvalidArgument&) {
+  }
   procedures::RampPlan ramp_run;
   if (ramp) ramp_run = ramp_plan(command, plan.pressures_kpa, plan.settle);
   const procedures::SweepResult sweep =

@@ -110,6 +110,9 @@ class Controller {
   std::optional<StoredProfile> revise_profile(const StoredProfile& stored, const SpaModel& model,
                                               const std::vector<GraspIteration>& iterations,
                                               const std::string& op_id) const;
+  /// The mean of the two fingers' active models (one pressure drives both: the grasp planner
+  /// and loop). FailedPrecondition NO_COMMON_PRESSURE when their pressure ranges do not overlap.
+  SpaModel fingers_mean_model() const;
   StiffnessProfile run_sensing(const SenseCommand& command, const CallContext& ctx, const Op& op,
                                const GripperModel& model);
   /// Records a sweep frame's deflections and the model force in measurement_.
