@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -15,18 +14,14 @@
 #include "spg/core/spa_model.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/drivers/mock.hpp"
+#include "spg/test/files.hpp"
 
 using namespace spg;
 using namespace spg::domain;
 
 namespace {
 
-std::string read_data(const std::string& name) {
-  std::ifstream in(std::string(SPG_TEST_DATA) + "/" + name);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using spg::test::read_data;
 
 /// Records what the domain reports (from any thread, as a real sink must take it); may act on a
 /// progress event (e.g. Stop).

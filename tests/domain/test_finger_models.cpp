@@ -4,26 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "domain_setup.hpp"
 #include "spg/core/error.hpp"
 #include "spg/core/spa_model.hpp"
 #include "spg/domain/controller.hpp"
 #include "spg/drivers/mock.hpp"
+#include "spg/test/files.hpp"
 
 using namespace spg;
 using namespace spg::domain;
 
 namespace {
 
-std::string read_data(const std::string& name) {
-  std::ifstream in(std::string(SPG_TEST_DATA) + "/" + name);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using spg::test::read_data;
 
 class FingerModelsDomain : public ::testing::Test {
  protected:

@@ -5,19 +5,16 @@
 
 #include <cmath>
 
+#include "mock_fixture.hpp"
 #include "procedure_shim.hpp"
 #include "spg/drivers/mock.hpp"
 
 using namespace spg;
 using namespace spg::drivers;
 
-namespace {
+using spg::test::configured;
 
-std::unique_ptr<MockDriver> configured(const MockConfig& c) {
-  auto d = std::make_unique<MockDriver>(c);
-  EXPECT_TRUE(d->configure().ok);
-  return d;
-}
+namespace {
 
 MockConfig spring_gripper(double left_scale, bool free_object) {
   MockConfig c;

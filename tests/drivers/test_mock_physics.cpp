@@ -1,19 +1,14 @@
 // The mock's static equilibrium against hand-solved cases, and its ground truth geometry.
 #include <gtest/gtest.h>
 
+#include "mock_fixture.hpp"
 #include "procedure_shim.hpp"
 #include "spg/drivers/mock.hpp"
 
 using namespace spg;
 using namespace spg::drivers;
 
-namespace {
-std::unique_ptr<MockDriver> configured(const MockConfig& c) {
-  auto d = std::make_unique<MockDriver>(c);
-  EXPECT_TRUE(d->configure().ok);
-  return d;
-}
-}  // namespace
+using spg::test::configured;
 
 TEST(MockPhysics, LinearSpringAgainstLinearSpaSolvedByHand) {
   MockConfig c;
