@@ -226,7 +226,7 @@ TEST_F(DomainTest, FitFromATableStoresAndActivates) {
   EXPECT_EQ(out.model.id, "model-2");
   EXPECT_TRUE(out.model.active);
   EXPECT_EQ(out.model.model.lines().size(), 10u);
-  EXPECT_EQ(ctl_->state().active_model_id, "model-2");
+  EXPECT_EQ(ctl_->state().left_active_model_id, "model-2");
   // The study's table holds 9 zero-force rows at 10 kPa and 2 outliers (docs/model.md).
   EXPECT_EQ(out.model.rejected.size(), 11u);
 }

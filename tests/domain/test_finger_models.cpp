@@ -62,7 +62,6 @@ TEST_F(FingerModelsDomain, SetActiveModelWithASideChangesOnlyThatFinger) {
   auto s = ctl_->state();
   EXPECT_EQ(s.left_active_model_id, "model-1");
   EXPECT_EQ(s.right_active_model_id, "model-2");
-  EXPECT_EQ(s.active_model_id, "model-1") << "the compatibility field is the left finger's";
   EXPECT_TRUE(ctl_->get_model("model-1").active);  // still the left finger's
   EXPECT_TRUE(ctl_->get_model("model-2").active);
   // A model active on either finger cannot be deleted.

@@ -257,7 +257,7 @@ v1::GripperState to_proto(const domain::GripperStatus& st) {
   s.set_operation_id(st.operation_id);
   s.set_pressure_kpa(st.pressure_kpa);
   s.set_commanded_pressure_kpa(st.commanded_pressure_kpa);
-  s.set_active_model_id(st.active_model_id);
+  s.set_active_model_id(st.left_active_model_id);  // the field before per-finger models
   s.set_left_active_model_id(st.left_active_model_id);
   s.set_right_active_model_id(st.right_active_model_id);
   s.set_latest_profile_id(st.latest_profile_id);

@@ -178,7 +178,6 @@ GripperStatus Controller::state() const {
   s.gripper_id = settings_.gripper_id;
   s.left_active_model_id = storage_.active_model_id(FingerSide::kLeft).value_or("");
   s.right_active_model_id = storage_.active_model_id(FingerSide::kRight).value_or("");
-  s.active_model_id = s.left_active_model_id;
   s.latest_profile_id = storage_.latest_profile_id().value_or("");
   {
     std::lock_guard<std::mutex> lock(error_mutex_);

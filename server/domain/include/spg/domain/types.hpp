@@ -170,8 +170,7 @@ struct GripperStatus {
   std::string operation_id;
   double pressure_kpa = drivers::kNaN;
   double commanded_pressure_kpa = 0.0;
-  std::string active_model_id;  ///< the left finger's (== left_active_model_id)
-  std::string left_active_model_id;
+  std::string left_active_model_id;  ///< the wire's active_model_id is this one
   std::string right_active_model_id;
   std::string latest_profile_id;
   std::string driver_state;
