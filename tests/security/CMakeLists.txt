@@ -33,6 +33,9 @@ foreach(mode dds grpc)
   add_test(NAME security.wire_${mode}_encrypted
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/wire_capture.py ${mode}
                    ${spg_wire_args})
+  # RUN_SERIAL: the capture reads every frame of lo; while other tests flood it (1 kHz DDS, RPC
+  # benches) a loaded machine can drop frames before the script reads them. One such failure
+  # was seen once in a loaded ctest -j2 run and did not repeat (its output was not kept).
   set_tests_properties(security.wire_${mode}_encrypted PROPERTIES LABELS integration TIMEOUT 400
-                       SKIP_RETURN_CODE 77)
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endforeach()
