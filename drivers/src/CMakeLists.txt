@@ -3,8 +3,8 @@
 # library. The procedures that move the gripper live in procedures/.
 add_library(spg_drivers STATIC
   driver.cpp params.cpp factory.cpp
-  mock/mock_config.cpp mock/mock_physics.cpp mock/mock_driver.cpp mock/mock_devices.cpp
-  mock/tubes.cpp mock/finger_surface.cpp mock/compression_test.cpp
+  mock/mock_config.cpp mock/mock_physics.cpp mock/tube_curve.cpp mock/mock_driver.cpp
+  mock/mock_devices.cpp mock/tubes.cpp mock/finger_surface.cpp mock/compression_test.cpp
   image_codecs.cpp replay/replay_driver.cpp replay/replay_recording.cpp
   hardware/modbus_link.cpp hardware/modbus_values.cpp hardware/modbus_config.cpp
   hardware/modbus_regulator.cpp hardware/modbus_rig.cpp hardware/hardware_driver.cpp

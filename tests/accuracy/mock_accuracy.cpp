@@ -6,7 +6,6 @@
 #include <map>
 
 #include "spg/core/planner.hpp"
-#include "spg/core/study_tables.hpp"
 #include "spg/procedures/grasp_loop.hpp"
 #include "spg/procedures/motion.hpp"
 #include "spg/procedures/sweep.hpp"
@@ -132,31 +131,8 @@ GraspRun grasp_once(const Tube& tube, unsigned seed, bool force_target, double f
 }
 
 double resolved_static_stiffness(const Tube& tube, double x0, double h) {
-  static const std::vector<StiffnessTemplate> tables =
-      parse_compression_csv(study_compression_tests_csv());
-  const StiffnessTemplate* t = nullptr;
-  for (const StiffnessTemplate& c : tables) {
-    if (c.label == tube.name) {
-      t = &c;
-    }
-  }
-  if (t == nullptr || t->points.size() < 12) {
-    return kNaN;
-  }
-  std::vector<double> d{0.0}, f{0.0};
-  for (const TemplatePoint& p : t->points) {
-    d.push_back(p.deformation_mm);
-    f.push_back(std::max(f.back(), p.force_n));
-  }
-  const std::size_t n = d.size();
-  const double tail = (f[n - 1] - f[n - 11]) / (d[n - 1] - d[n - 11]);
-  const auto backbone = [&](double x) {
-    if (x >= d.back()) {
-      return f.back() + tail * (x - d.back());
-    }
-    const auto i = static_cast<std::size_t>(std::upper_bound(d.begin(), d.end(), x) - d.begin());
-    return f[i - 1] + (x - d[i - 1]) / (d[i] - d[i - 1]) * (f[i] - f[i - 1]);
-  };
+  const drivers::MockConfig config = mock_config(tube, 1);
+  const auto backbone = [&](double x) { return drivers::mock_static_force_n(config, x); };
   // Normal equations of F = c0 + c1 u + c2 u^2, u = x - x0 (Cramer's rule, 3x3).
   double s[5] = {0, 0, 0, 0, 0}, b[3] = {0, 0, 0};
   for (double x = std::max(0.0, x0 - h); x <= x0 + h + 1e-9; x += 0.01) {

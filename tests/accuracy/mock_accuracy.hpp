@@ -36,9 +36,8 @@ struct StepError {
   double stiffness_resolved_true_n_per_mm = 0.0;
 };
 
-/// Slope at x of the least-squares quadratic through the tube's static curve (the study's
-/// compression table, running maximum, linear beyond 6 mm with the last 1 mm slope: the mock's
-/// backbone) sampled every 0.01 mm over [max(0, x - h), x + h].
+/// Slope at x of the least-squares quadratic through the tube's static curve (the mock's
+/// backbone, drivers::mock_static_force_n) sampled every 0.01 mm over [max(0, x - h), x + h].
 double resolved_static_stiffness(const Tube& tube, double x_mm, double half_width_mm = 1.0);
 
 struct SweepRun {

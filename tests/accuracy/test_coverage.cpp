@@ -82,9 +82,11 @@ TEST(Coverage, IntervalsCoverTheMockTruth) {
   EXPECT_GE(force_z, 0.5);
   EXPECT_GE(pooled.share(pooled.resolved), 0.90);
   EXPECT_GE(resolved_z, 0.5);
-  // Stiffness against the point derivative of the tube's table: below the 90 % target (its
-  // 0.1 mm detail is finer than the sweep's steps; docs/accuracy.md); a floor against regressions.
-  EXPECT_GE(pooled.share(pooled.stiffness), 0.70);
+  // Stiffness against the point derivative of the tube's (smooth) static curve: 91-92 % pooled in
+  // these runs and the bench's, not 95 %; the medium tube's first two steps miss it (the curve
+  // stiffens within the window there, docs/accuracy.md), so no floor per tube. 85 % is about
+  // 2.5 pooled sd below what it covers.
+  EXPECT_GE(pooled.share(pooled.stiffness), 0.85);
 }
 
 }  // namespace

@@ -150,7 +150,12 @@ TEST(MockTruth, CompressionTestTemplateIsMeasuredFromTheMock) {
   const StiffnessTemplate exact = simulated_compression_test(c);
   ASSERT_EQ(exact.points.size(), 60u);
   EXPECT_EQ(exact.label, "medium");
-  for (const auto& p : exact.points) EXPECT_NEAR(p.force_n, table.at(p.deformation_mm), 0.005);
+  // Without creep and noise the stage reads the mock's static curve, which is the table smoothed
+  // (within 0.02 N of it, tested below).
+  for (const auto& p : exact.points) {
+    EXPECT_NEAR(p.force_n, mock_static_force_n(c, p.deformation_mm), 1e-12);
+    EXPECT_NEAR(p.force_n, table.at(p.deformation_mm), 0.02);
+  }
   // With creep and noise (the defaults) the stepwise test reads above the static curve, by less
   // than the creep's share.
   const StiffnessTemplate measured = simulated_compression_test(stepped(MockObject::kMedium));
@@ -161,4 +166,88 @@ TEST(MockTruth, CompressionTestTemplateIsMeasuredFromTheMock) {
     EXPECT_LT(p.force_n, f * 1.15 + 0.01) << p.deformation_mm;
   }
   EXPECT_GT(above, 50);
+}
+
+namespace {
+
+const char* kTubes[] = {"thin", "slim", "medium", "thick"};
+const MockObject kTubeObjects[] = {MockObject::kThin, MockObject::kSlim, MockObject::kMedium,
+                                   MockObject::kThick};
+
+}  // namespace
+
+TEST(MockTruth, UnsmoothedTubeIsTheTableWithARunningMaximum) {
+  for (int t = 0; t < 4; ++t) {
+    MockConfig c = stepped(kTubeObjects[t]);
+    c.tube_smoothing_mm = 0.0;
+    const test::Curve table = test::compression_curve(kTubes[t]);
+    double running_max = 0.0;
+    for (size_t i = 0; i < table.x.size(); ++i) {
+      running_max = std::max(running_max, table.y[i]);
+      EXPECT_NEAR(mock_static_force_n(c, table.x[i]), running_max, 1e-12) << kTubes[t];
+    }
+    EXPECT_EQ(mock_static_force_n(c, 0.0), 0.0);
+  }
+}
+
+// The default tube is the table (with its running maximum) smoothed: as close to it as the study's
+// load cell reads (about 5 mN), non-decreasing, 0 at 0, and with a continuous stiffness, where the
+// table interpolated linearly has a slope that jumps at every 0.1 mm reading.
+TEST(MockTruth, SmoothedTubeStaysWithinTheLoadCellsAccuracyOfTheTable) {
+  for (int t = 0; t < 4; ++t) {
+    const MockConfig c = stepped(kTubeObjects[t]);
+    MockConfig linear = c;
+    linear.tube_smoothing_mm = 0.0;
+    const test::Curve table = test::compression_curve(kTubes[t]);
+    double sq = 0.0, worst = 0.0, running_max = 0.0;
+    for (size_t i = 0; i < table.x.size(); ++i) {
+      running_max = std::max(running_max, table.y[i]);  // the thin tube's last reading dips
+      const double e = mock_static_force_n(c, table.x[i]) - running_max;
+      sq += e * e;
+      worst = std::max(worst, std::fabs(e));
+    }
+    const double rms = std::sqrt(sq / static_cast<double>(table.x.size()));
+    std::printf("  %s: smoothed - table rms %.4f N, max %.4f N\n", kTubes[t], rms, worst);
+    EXPECT_LT(rms, 0.0065) << kTubes[t];
+    EXPECT_LT(worst, 0.03) << kTubes[t];
+    EXPECT_EQ(mock_static_force_n(c, 0.0), 0.0);
+    // Slope jumps across each reading (0.1 .. 7 mm): finite differences 1e-4 mm either side.
+    const double h = 1e-4;
+    double jump = 0.0, jump_linear = 0.0, previous = 0.0;
+    for (int k = 1; k <= 70; ++k) {
+      const double x = 0.1 * k;
+      const auto slope = [&](const MockConfig& m, double a, double b) {
+        return (mock_static_force_n(m, b) - mock_static_force_n(m, a)) / (b - a);
+      };
+      jump = std::max(jump, std::fabs(slope(c, x, x + h) - slope(c, x - h, x)));
+      jump_linear =
+          std::max(jump_linear, std::fabs(slope(linear, x, x + h) - slope(linear, x - h, x)));
+    }
+    std::printf("  %s: largest slope jump at a reading %.4f N/mm (table linearly: %.3f)\n",
+                kTubes[t], jump, jump_linear);
+    EXPECT_LT(jump, 0.01) << kTubes[t];
+    EXPECT_GT(jump_linear, 0.2) << kTubes[t];
+    for (double x = 0.0; x <= 8.0; x += 0.005) {
+      const double f = mock_static_force_n(c, x);
+      EXPECT_GE(f, previous - 1e-12) << kTubes[t] << " at " << x;
+      previous = f;
+    }
+  }
+}
+
+// The truth's stiffness is the slope of the static curve at the true deformation.
+TEST(MockTruth, TruthStiffnessIsTheSlopeOfTheStaticCurve) {
+  MockConfig c = stepped(MockObject::kSlim);
+  c.object_creep = 0.0;
+  MockDriver d(c);
+  ASSERT_TRUE(d.configure().ok);
+  ASSERT_TRUE(d.activate().ok);
+  for (double kpa : {20.0, 50.0, 80.0}) {
+    deformation_after(d, kpa, 5.0);
+    const MockSideTruth s = d.truth().left;
+    ASSERT_TRUE(s.touching);
+    const double h = 1e-4, x = s.deformation_mm;
+    const double slope = (mock_static_force_n(c, x + h) - mock_static_force_n(c, x - h)) / (2 * h);
+    EXPECT_NEAR(s.stiffness_n_per_mm, slope, 1e-5) << kpa;
+  }
 }

@@ -8,11 +8,24 @@
 
 namespace spg::drivers {
 
+namespace {
+
+mock::ObjectLaw law_of(const MockConfig& config) {
+  if (config.object == MockObject::kNone) return {};
+  return config.object == MockObject::kSpring
+             ? mock::ObjectLaw::spring(config.spring_stiffness_n_per_mm)
+             : mock::ObjectLaw::tube(config.object, config.tube_smoothing_mm);
+}
+
+}  // namespace
+
+double mock_static_force_n(const MockConfig& config, double deformation_mm) {
+  return law_of(config).force_n(deformation_mm);
+}
+
 StiffnessTemplate simulated_compression_test(const MockConfig& config,
                                              const CompressionTestPlan& plan) {
-  mock::ObjectLaw law = config.object == MockObject::kSpring
-                            ? mock::ObjectLaw::spring(config.spring_stiffness_n_per_mm)
-                            : mock::ObjectLaw::tube(config.object);
+  const mock::ObjectLaw law = law_of(config);
   const mock::ObjectDynamics dyn{config.object_creep, config.object_creep_tau_s,
                                  config.object_hysteresis};
   static const char* kLabels[] = {"none", "thin", "slim", "medium", "thick", "spring"};

@@ -24,6 +24,7 @@ std::vector<std::string> MockConfig::keys() {
           "object_width_mm",
           "gap_mm",
           "spring_stiffness_n_per_mm",
+          "tube_smoothing_mm",
           "rest_tip_distance_mm",
           "object_creep",
           "object_creep_tau_s",
@@ -86,6 +87,7 @@ MockConfig MockConfig::from_params(const DriverParams& p) {
   c.gap_mm = p.get_double("gap_mm", c.gap_mm, 0.0, 10.0);
   c.spring_stiffness_n_per_mm =
       p.get_double("spring_stiffness_n_per_mm", c.spring_stiffness_n_per_mm, 1e-4, 1e3);
+  c.tube_smoothing_mm = p.get_double("tube_smoothing_mm", c.tube_smoothing_mm, 0.0, 1.0);
   c.rest_tip_distance_mm = p.get_double("rest_tip_distance_mm", c.rest_tip_distance_mm, 2.0, 80.0);
   c.object_creep = p.get_double("object_creep", c.object_creep, 0.0, 1.0);
   c.object_creep_tau_s = p.get_double("object_creep_tau_s", c.object_creep_tau_s, 0.01, 1000.0);

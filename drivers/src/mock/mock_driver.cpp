@@ -182,7 +182,7 @@ Status MockDriver::do_configure() {
       s.object = mock::ObjectLaw::spring(c.spring_stiffness_n_per_mm);
       break;
     default:
-      s.object = mock::ObjectLaw::tube(c.object);
+      s.object = mock::ObjectLaw::tube(c.object, c.tube_smoothing_mm);
       break;
   }
   s.geometry.gap_mm = c.gap_mm;

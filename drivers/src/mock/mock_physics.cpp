@@ -5,11 +5,15 @@
 
 namespace spg::drivers::mock {
 
-ObjectLaw ObjectLaw::tube(MockObject which) {
+ObjectLaw ObjectLaw::tube(MockObject which, double smooth_mm) {
   ObjectLaw law;
   law.kind_ = which;
   const auto& d = tube_table_deformation_mm();
   const auto& f = tube_table_force_n(which);
+  if (smooth_mm > 0.0) {
+    law.curve_ = TubeCurve::smoothed(d, f, smooth_mm);
+    return law;
+  }
   law.d_.push_back(0.0);
   law.f_.push_back(0.0);
   double running_max = 0.0;
@@ -35,6 +39,7 @@ double ObjectLaw::force_n(double x) const {
   if (kind_ == MockObject::kSpring) {
     return stiffness_ * x;
   }
+  if (!curve_.empty()) return curve_.force_n(x);
   const size_t n = d_.size();
   if (x >= d_.back()) {
     // Linear with the slope of the table's last 1 mm (10 intervals of 0.1 mm).
@@ -48,8 +53,9 @@ double ObjectLaw::force_n(double x) const {
 }
 
 double ObjectLaw::stiffness_n_per_mm(double x) const {
-  const double h = 1e-3;
   if (!present()) return 0.0;
+  if (!curve_.empty()) return curve_.slope_n_per_mm(std::max(0.0, x));
+  const double h = 1e-3;
   const double lo = std::max(0.0, x - h);
   return (force_n(x + h) - force_n(lo)) / (x + h - lo);
 }

@@ -23,6 +23,25 @@ struct ObjectDynamics {
   double hysteresis = 0.0;   ///< eta: unloading force share lost at zero deformation
 };
 
+/// A tube's static curve, smooth: the compression table (deformations d, forces f; (0, 0) is
+/// prepended) smoothed at each table deformation by a tricube-weighted local quadratic over
+/// 2 * half_window_mm (shifted, not shrunk, near 0; the table continued by its tail line beyond its
+/// end), then a monotone cubic Hermite (Fritsch-Carlson) through those values and slopes: C1,
+/// non-decreasing, 0 at 0. Beyond the table: linear with the slope of its last 1 mm.
+class TubeCurve {
+ public:
+  TubeCurve() = default;
+  static TubeCurve smoothed(const std::vector<double>& d, const std::vector<double>& f,
+                            double half_window_mm);
+  double force_n(double deformation_mm) const;
+  double slope_n_per_mm(double deformation_mm) const;
+  bool empty() const noexcept { return x_.empty(); }
+
+ private:
+  std::vector<double> x_, f_, s_;  ///< knots, values, slopes
+  double tail_slope_ = 0.0;
+};
+
 /// Force-deformation law of the object (per side: each tip deforms it by delta_O and feels F_O).
 /// Static (backbone) law B: the compression curve. With history and creep:
 ///   H(x) = B(x) on loading (x >= peak), B(x) (1 - eta (1 - x / peak)) on unloading,
@@ -31,7 +50,9 @@ struct ObjectDynamics {
 class ObjectLaw {
  public:
   ObjectLaw() = default;  ///< no object
-  static ObjectLaw tube(MockObject which);
+  /// A study tube: `smooth_mm` > 0 its table smoothed (TubeCurve, half window smooth_mm), 0 the
+  /// table interpolated linearly (with a running maximum).
+  static ObjectLaw tube(MockObject which, double smooth_mm);
   static ObjectLaw spring(double stiffness_n_per_mm);
   bool present() const noexcept { return kind_ != MockObject::kNone; }
   /// Backbone B(delta_O) >= 0, non-decreasing, 0 at 0. Beyond the table: linear with the last
@@ -50,6 +71,7 @@ class ObjectLaw {
   MockObject kind_ = MockObject::kNone;
   double stiffness_ = 0.0;
   std::vector<double> d_, f_;  ///< tube table with (0, 0) prepended, running maximum applied
+  TubeCurve curve_;            ///< the smoothed tube (empty: the table, linearly)
 };
 
 /// The study's compression tests (drivers/src/mock/tubes.cpp): deformation 0.1..6 mm (0.1 steps)

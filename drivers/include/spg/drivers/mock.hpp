@@ -63,6 +63,9 @@ struct MockConfig {
   double object_width_mm = 20.9;
   double gap_mm = 1.4;  ///< rest gap G per side (same both sides)
   double spring_stiffness_n_per_mm = 0.5;
+  /// A tube's static curve is its compression table smoothed over +- this many mm (its 0.1 mm
+  /// detail is the load cell's noise, not the tube's); 0: the table interpolated linearly.
+  double tube_smoothing_mm = 0.2;
   double rest_tip_distance_mm = 23.7;  ///< used only when object = none
   double object_creep = 0.15;          ///< extra force share of a sudden loading, relaxing
   double object_creep_tau_s = 2.0;     ///< creep (relaxation) time constant
@@ -143,6 +146,10 @@ struct CompressionTestPlan {
 /// the mock, independent of the table that defines it. Label: "thin", ..., "spring".
 StiffnessTemplate simulated_compression_test(const MockConfig& config,
                                              const CompressionTestPlan& plan = {});
+
+/// The static force of the config's object at a deformation (mm): the backbone B its truth
+/// follows, relaxed and freshly loaded (no creep, no hysteresis); 0 without an object.
+double mock_static_force_n(const MockConfig& config, double deformation_mm);
 
 /// The mock's four tubes (thin, slim, medium, thick), each measured by
 /// simulated_compression_test() with the config's creep, hysteresis and load cell (the config's
