@@ -187,18 +187,24 @@ int main(int argc, char** argv) try {
   const double dp50 = json_num(d.stats, "p50"), dmean = json_num(d.stats, "mean");
   if (argc == 6) {
     std::printf("=== spgd (real daemon, telemetry.state_rate_hz 1000, idle mock) ===\n");
-    std::printf("daemon CPU (/proc utime+stime): %.2f %% of one core (%.3f s in %.3f s); %s\n",
-                d.cpu_percent, d.cpu_s, d.wall_s, d.daemon.describe().c_str());
+    std::printf(
+        "daemon CPU (/proc utime+stime): %.2f %% of one core (%.3f s in %.3f s; schedstat "
+        "%.2f %%); %s\n",
+        d.cpu_percent, d.cpu_s, d.wall_s, d.cpu_sched_percent, d.daemon.describe().c_str());
     std::printf(
         "received %.0f, %.1f Hz, sequence gaps %.0f; one way us: mean %.1f  p50 %.1f  "
         "p99 %.1f  max %.1f\n",
         json_num(d.stats, "received"), json_num(d.stats, "rate_hz"),
         json_num(d.stats, "sequence_gaps"), dmean, dp50, json_num(d.stats, "p99"),
         json_num(d.stats, "max"));
-    std::printf("daemon CPU, 1 kHz state, no subscriber: %.2f %% of one core (%.3f s in %.3f s)\n",
-                alone.cpu_percent, alone.cpu_s, alone.wall_s);
-    std::printf("daemon CPU, telemetry off (baseline): %.2f %% of one core (%.3f s in %.3f s)\n",
-                off.cpu_percent, off.cpu_s, off.wall_s);
+    std::printf(
+        "daemon CPU, 1 kHz state, no subscriber: %.2f %% of one core (%.3f s in %.3f s; "
+        "schedstat %.2f %%)\n",
+        alone.cpu_percent, alone.cpu_s, alone.wall_s, alone.cpu_sched_percent);
+    std::printf(
+        "daemon CPU, telemetry off (baseline): %.2f %% of one core (%.3f s in %.3f s; schedstat "
+        "%.2f %%)\n",
+        off.cpu_percent, off.cpu_s, off.wall_s, off.cpu_sched_percent);
   }
   std::printf("=== ratio (spg one way / ddsperf one way = rtt/2) ===\n");
   for (int m = 0; m < 2; ++m) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <thread>
 
@@ -32,6 +33,24 @@ long long cpu_ticks(pid_t pid) {
   return utime < 0 || stime < 0 ? -1 : utime + stime;
 }
 
+/// Nanoseconds on a CPU of every thread of `pid` (/proc/<pid>/task/*/schedstat, first field: the
+/// scheduler's own account, not sampled at the clock tick); -1 if unreadable. A thread that ends
+/// between two readings takes its share of the interval with it: the daemon measured here is
+/// idle, its threads live as long as it does.
+long long cpu_ns(pid_t pid) {
+  std::error_code ec;
+  const std::filesystem::path tasks = "/proc/" + std::to_string(pid) + "/task";
+  long long sum = 0;
+  int threads = 0;
+  for (const auto& t : std::filesystem::directory_iterator(tasks, ec)) {
+    const std::string stat = test::read_file_if_present((t.path() / "schedstat").string());
+    if (stat.empty()) continue;
+    sum += std::stoll(stat);
+    ++threads;
+  }
+  return ec || threads == 0 ? -1 : sum;
+}
+
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
 std::string daemon_yaml(const std::string& cfg, bool telemetry) {
@@ -46,15 +65,17 @@ std::string daemon_yaml(const std::string& cfg, bool telemetry) {
 /// The CPU of `pid` over window_s (after warmup_s), into f.
 void measure_cpu(pid_t pid, double warmup_s, double window_s, DaemonFigures& f) {
   sleep_s(warmup_s);  // discovery and the daemon's start-up out of the window
-  const long long t0 = cpu_ticks(pid);
+  const long long t0 = cpu_ticks(pid), n0 = cpu_ns(pid);
   const auto w0 = std::chrono::steady_clock::now();
   sleep_s(window_s);
-  const long long t1 = cpu_ticks(pid);
+  const long long t1 = cpu_ticks(pid), n1 = cpu_ns(pid);
   f.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   if (t0 >= 0 && t1 >= t0) {
     f.cpu_s = static_cast<double>(t1 - t0) / static_cast<double>(sysconf(_SC_CLK_TCK));
     f.cpu_percent = 100.0 * f.cpu_s / f.wall_s;
   }
+  if (n0 >= 0 && n1 >= n0)
+    f.cpu_sched_percent = 100.0 * static_cast<double>(n1 - n0) * 1e-9 / f.wall_s;
 }
 
 }  // namespace

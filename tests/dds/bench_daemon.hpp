@@ -13,7 +13,10 @@ struct DaemonFigures {
   double cpu_s = NAN;        ///< utime + stime over the measured window
   double wall_s = NAN;       ///< the measured window (steady clock)
   double cpu_percent = NAN;  ///< of one core
-  std::string stats;         ///< spg-telemetry's --stats JSON line of the state stream ("" if none)
+  /// The same from the scheduler's per-thread account in ns (schedstat; the utime + stime above
+  /// come in 10 ms clock ticks, 0.25 % of a core over 4 s)
+  double cpu_sched_percent = NAN;
+  std::string stats;  ///< spg-telemetry's --stats JSON line of the state stream ("" if none)
   test::ExitStatus daemon, subscriber;
 };
 

@@ -114,6 +114,12 @@ TEST(Publisher, WorksAfterAFailureAndCounts) {
   EXPECT_FALSE(s.running);
   EXPECT_GE(s.state_source_errors, 4u);  // every second call threw, and did not end the thread
   EXPECT_EQ(s.publish_errors, 0u);
+  // Started again after a stop, it publishes again on a new thread.
+  p->start();
+  EXPECT_TRUE(p->stats().running);
+  EXPECT_TRUE(wait_for([&] { return p->stats().states_published >= s.states_published + 5; }));
+  p->stop();
+  EXPECT_FALSE(p->stats().running);
 
   spg::telemetry::OperationEvent e;
   e.operation_id = "op";
