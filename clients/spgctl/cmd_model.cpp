@@ -94,10 +94,20 @@ void add_model_commands(CLI::App& app, Context& ctx) {
   models->add_subcommand("list", "all models, newest first")->callback([&ctx] {
     const auto r = ctx.client().list_models();
     ctx.print(r, [&] {
+      // Which finger a model is active for comes from the state (the JSON output is the
+      // listing as the daemon sends it).
+      const auto state = ctx.client().get_state().state();
       Table t({"id", "active", "source", "name", "lines", "created"});
       for (const auto& m : r.models()) {
-        t.add({m.id(), m.active() ? "*" : "", m.source(), m.name().empty() ? "-" : m.name(),
-               std::to_string(m.lines_size()), time_text(m.create_time())});
+        const bool left = m.id() == state.left_active_model_id();
+        const bool right = m.id() == state.right_active_model_id();
+        t.add({m.id(),
+               left && right ? "both"
+               : left        ? "left"
+               : right       ? "right"
+                             : "",
+               m.source(), m.name().empty() ? "-" : m.name(), std::to_string(m.lines_size()),
+               time_text(m.create_time())});
       }
       t.print(ctx.out);
     });

@@ -108,6 +108,16 @@ TEST_P(JobSpgctl, FitSenseClassifyGraspPlotRelease) {
   const auto json_state = ctl.call<v1::GetStateResponse>({"state"});
   EXPECT_EQ(json_state.state().left_active_model_id(), fit.model().id());
   EXPECT_EQ(json_state.state().right_active_model_id(), "model-1");
+  // The listing says which finger each model is active for.
+  const auto listed = ctl.run({"models", "list"}, false);
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  const auto line_of = [&](const std::string& id) {
+    const auto pos = listed.out.find(id + " ");
+    return pos == std::string::npos ? std::string()
+                                    : listed.out.substr(pos, listed.out.find('\n', pos) - pos);
+  };
+  EXPECT_NE(line_of("model-1").find(" right "), std::string::npos) << listed.out;
+  EXPECT_NE(line_of(fit.model().id()).find(" left "), std::string::npos) << listed.out;
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }
 
