@@ -10,16 +10,26 @@
 namespace spg::vision::detail {
 namespace {
 
-/// Bilinear grey sample (image borders clamped).
-inline double grey_at(const cv::Mat& g, double x, double y) {
-  x = std::clamp(x, 0.0, g.cols - 1.001);
-  y = std::clamp(y, 0.0, g.rows - 1.001);
+/// Grey pixels of a rectangle of the frame: `pixels` holds the frame's pixels from `origin` on
+/// (the whole frame: origin 0, 0 and frame = pixels.size()).
+struct GreyRegion {
+  cv::Mat pixels;
+  cv::Point origin;
+  cv::Size frame;
+};
+
+/// Bilinear grey sample at frame coordinates (frame borders clamped). The caller makes sure the
+/// pixels read lie in the region (refine_in_region); the arithmetic is the same as on the whole
+/// frame, so are the values.
+inline double grey_at(const GreyRegion& g, double x, double y) {
+  x = std::clamp(x, 0.0, g.frame.width - 1.001);
+  y = std::clamp(y, 0.0, g.frame.height - 1.001);
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const double fx = x - x0, fy = y - y0;
-  const uchar* r0 = g.ptr<uchar>(y0);
-  const uchar* r1 = g.ptr<uchar>(y0 + 1);
-  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
-         fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  const uchar* r0 = g.pixels.ptr<uchar>(y0 - g.origin.y);
+  const uchar* r1 = g.pixels.ptr<uchar>(y0 + 1 - g.origin.y);
+  const int c = x0 - g.origin.x;
+  return (1 - fy) * ((1 - fx) * r0[c] + fx * r0[c + 1]) + fy * ((1 - fx) * r1[c] + fx * r1[c + 1]);
 }
 
 inline cv::Vec3d colour_at(const cv::Mat& c, double x, double y) {
@@ -59,7 +69,7 @@ struct Line {
 
 /// Fit the marker's outer edge between corners a and b: sub-pixel step positions along the
 /// normal (integral of the normalised profile), then a total-least-squares line.
-bool fit_side(const cv::Mat& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward, Line* out,
+bool fit_side(const GreyRegion& g, cv::Point2d a, cv::Point2d b, cv::Point2d inward, Line* out,
               double* rms, double* light_level) {
   const cv::Point2d ab = b - a;
   const double len = std::hypot(ab.x, ab.y);
@@ -120,11 +130,16 @@ bool intersect(const Line& a, const Line& b, cv::Point2d* x) {
   return true;
 }
 
-MarkerFound refine(const cv::Mat& g, const std::vector<cv::Point2f>& c, double scale,
+/// The detected corners c (detection image) at full resolution.
+void full_resolution(const std::vector<cv::Point2f>& c, double scale, cv::Point2d q[4]) {
+  for (int i = 0; i < 4; ++i) q[i] = {(c[i].x + 0.5) * scale - 0.5, (c[i].y + 0.5) * scale - 0.5};
+}
+
+MarkerFound refine(const GreyRegion& g, const std::vector<cv::Point2f>& c, double scale,
                    const PipelineOptions& opt) {
   MarkerFound m;
   cv::Point2d q[4];
-  for (int i = 0; i < 4; ++i) q[i] = {(c[i].x + 0.5) * scale - 0.5, (c[i].y + 0.5) * scale - 0.5};
+  full_resolution(c, scale, q);
   const cv::Point2d centroid = 0.25 * (q[0] + q[1] + q[2] + q[3]);
   Line sides[4];
   double worst = 0, light[4] = {0, 0, 0, 0};
@@ -198,23 +213,72 @@ struct Detected {
   std::vector<int> ids;
 };
 
-/// aruco's detection on `part` (a region of the grey image) downscaled by f.
-Detected detect_small(const cv::Mat& part, int f) {
-  static const cv::Ptr<cv::aruco::DetectorParameters> params = detector_parameters();
+/// aruco's detection on `part` (the grey pixels of a region of a frame whose downscaled size is
+/// `small_frame`) downscaled by f. aruco's perimeter limits are rates of the larger side of the
+/// image searched: a region's rates are set so that its limits in pixels are the whole frame's
+/// (in a small region the minimum would drop to a few pixels and every noise speck would be
+/// approximated and decoded as a candidate).
+Detected detect_small(const cv::Mat& part, int f, cv::Size small_frame) {
+  static const cv::Ptr<cv::aruco::DetectorParameters> base = detector_parameters();
+  // A copy per call: detectMarkers writes to its parameters, and the cameras run in parallel.
+  const cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
+  *params = *base;
   cv::Mat small = part;
   if (f > 1) cv::resize(part, small, cv::Size(part.cols / f, part.rows / f), 0, 0, cv::INTER_AREA);
+  const int frame_side = std::max(small_frame.width, small_frame.height);
+  const int side = std::max(small.cols, small.rows);
+  if (side != frame_side) {
+    // aruco: limit = (unsigned)(rate * side). The frame's limits plus one half, over the
+    // region's side, truncate to the frame's limits.
+    const auto frame_limit = [&](double rate) {
+      return static_cast<double>(static_cast<unsigned>(rate * frame_side));
+    };
+    params->minMarkerPerimeterRate = (frame_limit(base->minMarkerPerimeterRate) + 0.5) / side;
+    params->maxMarkerPerimeterRate = (frame_limit(base->maxMarkerPerimeterRate) + 0.5) / side;
+  }
   Detected d;
   cv::aruco::detectMarkers(small, dictionary(), d.corners, d.ids, params);
   return d;
 }
 
+cv::Size small_size(const cv::Mat& frame, int f) { return {frame.cols / f, frame.rows / f}; }
+
+/// The frame's pixels (8-bit grey or BGR) in roi as grey.
+cv::Mat grey_of(const cv::Mat& frame, const cv::Rect& roi) {
+  if (frame.channels() == 1) return frame(roi);
+  cv::Mat g;
+  cv::cvtColor(frame(roi), g, cv::COLOR_BGR2GRAY);  // per pixel: the same as the whole frame's
+  return g;
+}
+
+/// Whether every grey pixel that refine reads for the quad q (full resolution) lies in the
+/// region: fit_side samples up to 4 px outside the quad's sides (bilinear: one more pixel),
+/// clamped to the frame.
+bool refine_in_region(const cv::Point2d q[4], const GreyRegion& g) {
+  const double reach = 4.0 + 1e-6;
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (int i = 0; i < 4; ++i) {
+    x0 = std::min(x0, q[i].x), y0 = std::min(y0, q[i].y), x1 = std::max(x1, q[i].x),
+    y1 = std::max(y1, q[i].y);
+  }
+  const auto first = [](double v, int frame_side) {
+    return static_cast<int>(std::clamp(std::floor(v), 0.0, frame_side - 2.0));
+  };
+  const int px0 = first(x0 - reach, g.frame.width), py0 = first(y0 - reach, g.frame.height);
+  const int px1 = first(x1 + reach, g.frame.width) + 1, py1 = first(y1 + reach, g.frame.height) + 1;
+  return px0 >= g.origin.x && py0 >= g.origin.y && px1 < g.origin.x + g.pixels.cols &&
+         py1 < g.origin.y + g.pixels.rows;
+}
+
 }  // namespace
 
 TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt) {
-  const Detected d = detect_small(grey, opt.detection_downscale);
+  const Detected d =
+      detect_small(grey, opt.detection_downscale, small_size(grey, opt.detection_downscale));
   // The downscaled image has grey.cols / downscale columns (integer division, as cv::resize).
   const int small_cols = grey.cols / opt.detection_downscale;
   const double scale = static_cast<double>(grey.cols) / small_cols;
+  const GreyRegion whole{grey, {0, 0}, grey.size()};
   TipMarkers out;
   for (auto [m, id, name] : {std::tuple{&out.left, opt.left_marker.id, "left"},
                              std::tuple{&out.right, opt.right_marker.id, "right"}}) {
@@ -232,18 +296,18 @@ TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt) {
       continue;
     }
     const size_t k = std::find(d.ids.begin(), d.ids.end(), id) - d.ids.begin();
-    *m = refine(grey, d.corners[k], scale, opt);
+    *m = refine(whole, d.corners[k], scale, opt);
     if (!m->found) m->detail = std::string(name) + " tip: " + m->detail;
   }
   return out;
 }
 
-bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
+bool detect_tip_markers_near(const cv::Mat& image, const PipelineOptions& opt,
                              const TipMarkers& previous, TipMarkers* out) {
   const int f = opt.detection_downscale;
-  if (grey.cols % f != 0 || grey.rows % f != 0 || !previous.left.found || !previous.right.found)
+  if (image.cols % f != 0 || image.rows % f != 0 || !previous.left.found || !previous.right.found)
     return false;
-  const cv::Rect frame(0, 0, grey.cols, grey.rows);
+  const cv::Rect frame(0, 0, image.cols, image.rows);
   for (auto [prev, m, id] : {std::tuple{&previous.left, &out->left, opt.left_marker.id},
                              std::tuple{&previous.right, &out->right, opt.right_marker.id}}) {
     double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
@@ -261,7 +325,9 @@ bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
     int ry1 = (static_cast<int>(std::ceil(y1 + grow)) + f - 1) / f * f;
     const cv::Rect roi = cv::Rect(rx0, ry0, rx1 - rx0, ry1 - ry0) & frame;
     if (roi.width < 8 * f || roi.height < 8 * f) return false;
-    const Detected d = detect_small(grey(roi), f);
+    // Only the region is converted to grey; refine reads it at frame coordinates.
+    const GreyRegion region{grey_of(image, roi), roi.tl(), image.size()};
+    const Detected d = detect_small(region.pixels, f, small_size(image, f));
     if (std::count(d.ids.begin(), d.ids.end(), id) != 1) return false;
     const size_t k = std::find(d.ids.begin(), d.ids.end(), id) - d.ids.begin();
     std::vector<cv::Point2f> c = d.corners[k];
@@ -269,7 +335,10 @@ bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
       // roi.x and roi.y are multiples of f (rounded down above): the divisions are exact.
       p += cv::Point2f(static_cast<float>(roi.x) / static_cast<float>(f),
                        static_cast<float>(roi.y) / static_cast<float>(f));
-    *m = refine(grey, c, static_cast<double>(f), opt);
+    cv::Point2d q[4];
+    full_resolution(c, static_cast<double>(f), q);
+    if (!refine_in_region(q, region)) return false;
+    *m = refine(region, c, static_cast<double>(f), opt);
     if (!m->found) return false;  // the full frame's search reports it
   }
   return true;

@@ -25,8 +25,9 @@ TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt);
 
 /// The same search in a region around each marker's `previous` corners (both found), with the
 /// same refinement: true when both markers were found there exactly once and refined. False
-/// (out unspecified) means: search the full frame.
-bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
+/// (out unspecified) means: search the full frame. `image` is 8-bit grey or BGR: only the
+/// regions are converted to grey.
+bool detect_tip_markers_near(const cv::Mat& image, const PipelineOptions& opt,
                              const TipMarkers& previous, TipMarkers* out);
 
 struct EdgePair {

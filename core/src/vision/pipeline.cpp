@@ -145,7 +145,6 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
   FrameMeasurement m;
   m.stereo_centre_mm = 0.5 * detail::camera2_centre(cal_);
   const cv::Mat* views[2] = {&images.cam1, &images.cam2};
-  cv::Mat grey[2];
   for (int i = 0; i < 2; ++i) {
     const cv::Mat& v = *views[i];
     if (v.empty() || v.depth() != CV_8U || (v.channels() != 1 && v.channels() != 3) ||
@@ -154,10 +153,6 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
                       "camera " + std::to_string(i + 1) + ": expected an 8-bit grey or BGR " +
                           std::to_string(cal_.image_width) + "x" +
                           std::to_string(cal_.image_height) + " image");
-    if (v.channels() == 3)
-      cv::cvtColor(v, grey[i], cv::COLOR_BGR2GRAY);
-    else
-      grey[i] = v;
   }
   detail::TipMarkers found[2], hint[2];
   if (opt_.track_markers) {
@@ -166,9 +161,12 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
     hint[1] = tracker_->last[1];
   }
   const auto detect = [&](int i) {
-    if (opt_.track_markers && detail::detect_tip_markers_near(grey[i], opt_, hint[i], &found[i]))
-      return;
-    found[i] = detail::detect_tip_markers(grey[i], opt_);
+    // The tracked search converts only its regions to grey; the whole frame only when needed.
+    const cv::Mat& v = *views[i];
+    if (opt_.track_markers && detail::detect_tip_markers_near(v, opt_, hint[i], &found[i])) return;
+    cv::Mat grey = v;
+    if (v.channels() == 3) cv::cvtColor(v, grey, cv::COLOR_BGR2GRAY);
+    found[i] = detail::detect_tip_markers(grey, opt_);
   };
   if (opt_.track_markers) {  // camera 2 on another thread while this one searches camera 1
     std::future<void> second;
