@@ -58,6 +58,31 @@ Correspondence undistorted(const StereoCalibration& cal, const Correspondence& c
   return {detail::undistort(cal, 1, c.cam1), detail::undistort(cal, 2, c.cam2)};
 }
 
+/// Triangulates and checks a valid frame's object edges (finite, undistorted pixels) into m:
+/// their errors, then has_object and the edges, or object_reason and object_detail.
+void add_edges(const StereoCalibration& cal, const cv::Matx33d& F, const PipelineOptions& o,
+               const Correspondence& left, const Correspondence& right, FrameMeasurement* m) {
+  const Correspondence c[2] = {left, right};
+  detail::Triangulated t[2];
+  detail::triangulate(cal, F, c, 2, t);
+  for (int i = 0; i < 2; ++i) {
+    m->edge_epipolar_error_px[i] = t[i].epipolar_px;
+    m->edge_reprojection_error_px[i] = t[i].reprojection_px;
+  }
+  std::string d;
+  std::string why = check(t[0], o, "left edge", &d);
+  if (why.empty()) why = check(t[1], o, "right edge", &d);
+  if (!why.empty()) {
+    m->object_reason = why;
+    m->object_detail = d;
+    return;
+  }
+  m->has_object = true;
+  m->left_edge_mm = t[0].X;
+  m->right_edge_mm = t[1].X;
+  m->object_width_mm = cv::norm(t[1].X - t[0].X);
+}
+
 }  // namespace
 
 struct StereoPipeline::Tracker {
@@ -98,8 +123,11 @@ FrameMeasurement StereoPipeline::measure(const StereoObservation& obs) const {
   m.observation = u;
   m.observation.has_edges = false;
 
-  const detail::Triangulated L = detail::triangulate(cal_, F_, u.left_tip);
-  const detail::Triangulated R = detail::triangulate(cal_, F_, u.right_tip);
+  const Correspondence tips[2] = {u.left_tip, u.right_tip};
+  detail::Triangulated t[2];
+  detail::triangulate(cal_, F_, tips, 2, t);
+  const detail::Triangulated& L = t[0];
+  const detail::Triangulated& R = t[1];
   m.epipolar_error_px[0] = L.epipolar_px;
   m.epipolar_error_px[1] = R.epipolar_px;
   m.reprojection_error_px[0] = L.reprojection_px;
@@ -119,24 +147,8 @@ FrameMeasurement StereoPipeline::measure(const StereoObservation& obs) const {
       m.object_detail = "an edge pixel is not finite";
       return m;
     }
-    const detail::Triangulated EL = detail::triangulate(cal_, F_, u.left_edge);
-    const detail::Triangulated ER = detail::triangulate(cal_, F_, u.right_edge);
-    m.edge_epipolar_error_px[0] = EL.epipolar_px;
-    m.edge_epipolar_error_px[1] = ER.epipolar_px;
-    m.edge_reprojection_error_px[0] = EL.reprojection_px;
-    m.edge_reprojection_error_px[1] = ER.reprojection_px;
-    why = check(EL, opt_, "left edge", &d);
-    if (why.empty()) why = check(ER, opt_, "right edge", &d);
-    if (!why.empty()) {
-      m.object_reason = why;
-      m.object_detail = d;
-      return m;
-    }
-    m.has_object = true;
-    m.left_edge_mm = EL.X;
-    m.right_edge_mm = ER.X;
-    m.object_width_mm = cv::norm(ER.X - EL.X);
-    m.observation.has_edges = true;
+    add_edges(cal_, F_, opt_, u.left_edge, u.right_edge, &m);
+    m.observation.has_edges = m.has_object;
   }
   return m;
 }
@@ -193,19 +205,23 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
       if (!f->found)
         return rejected(m, f->reason, "camera " + std::to_string(i + 1) + ": " + f->detail);
   }
-  // The marker's physical size: triangulate its corners, compare the side lengths.
-  for (const auto& [f1, f2, marker, name] :
-       {std::tuple{&found[0].left, &found[1].left, &opt_.left_marker, "left"},
-        std::tuple{&found[0].right, &found[1].right, &opt_.right_marker, "right"}}) {
-    cv::Vec3d X[4];
-    for (int k = 0; k < 4; ++k) {
-      const Correspondence c{{f1->corners[k].x, f1->corners[k].y},
-                             {f2->corners[k].x, f2->corners[k].y}};
-      X[k] = detail::triangulate(cal_, F_, undistorted(cal_, c)).X;
-    }
+  // The marker's physical size: triangulate its corners (both markers' in one call), compare
+  // the side lengths.
+  Correspondence corners[8];
+  for (int j = 0; j < 2; ++j) {
+    const detail::MarkerFound& f1 = j == 0 ? found[0].left : found[0].right;
+    const detail::MarkerFound& f2 = j == 0 ? found[1].left : found[1].right;
+    for (int k = 0; k < 4; ++k)
+      corners[4 * j + k] = undistorted(
+          cal_, {{f1.corners[k].x, f1.corners[k].y}, {f2.corners[k].x, f2.corners[k].y}});
+  }
+  detail::Triangulated corners_mm[8];
+  detail::triangulate(cal_, F_, corners, 8, corners_mm);
+  for (const auto& [X, marker, name] : {std::tuple{corners_mm, &opt_.left_marker, "left"},
+                                        std::tuple{corners_mm + 4, &opt_.right_marker, "right"}}) {
     double lo = 1e9, hi = 0;
     for (int k = 0; k < 4; ++k) {
-      const double l = cv::norm(X[(k + 1) % 4] - X[k]);
+      const double l = cv::norm(X[(k + 1) % 4].X - X[k].X);
       lo = std::min(lo, l);
       hi = std::max(hi, l);
     }
@@ -251,28 +267,20 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
       return m;
     }
   }
-  StereoObservation with_edges;
-  with_edges.undistorted = false;
-  with_edges.left_tip = centres.left_tip;
-  with_edges.right_tip = centres.right_tip;
-  with_edges.has_edges = true;
-  with_edges.left_edge = {edges[0].left, edges[1].left};
-  with_edges.right_edge = {edges[0].right, edges[1].right};
-  const FrameMeasurement e = measure(with_edges);
-  m.edge_epipolar_error_px[0] = e.edge_epipolar_error_px[0];
-  m.edge_epipolar_error_px[1] = e.edge_epipolar_error_px[1];
-  m.edge_reprojection_error_px[0] = e.edge_reprojection_error_px[0];
-  m.edge_reprojection_error_px[1] = e.edge_reprojection_error_px[1];
-  m.object_reason = e.object_reason;
-  m.object_detail = e.object_detail;
-  m.has_object = e.has_object;
-  if (e.has_object) {
-    m.left_edge_mm = e.left_edge_mm;
-    m.right_edge_mm = e.right_edge_mm;
-    m.object_width_mm = e.object_width_mm;
+  // As measure(StereoObservation) with these edges would, without triangulating the tips again.
+  const Correspondence left_edge{edges[0].left, edges[1].left};
+  const Correspondence right_edge{edges[0].right, edges[1].right};
+  if (!finite_corr(left_edge) || !finite_corr(right_edge)) {
+    m.object_reason = kEdgeNotFound;
+    m.object_detail = "an edge pixel is not finite";
+    return m;
+  }
+  const Correspondence ul = undistorted(cal_, left_edge), ur = undistorted(cal_, right_edge);
+  add_edges(cal_, F_, opt_, ul, ur, &m);
+  if (m.has_object) {
     m.observation.has_edges = true;
-    m.observation.left_edge = e.observation.left_edge;
-    m.observation.right_edge = e.observation.right_edge;
+    m.observation.left_edge = ul;
+    m.observation.right_edge = ur;
   }
   return m;
 }

@@ -64,11 +64,18 @@ cv::Vec3d camera2_centre(const StereoCalibration& cal) { return -(cal.R.t() * ca
 Triangulated triangulate(const StereoCalibration& cal, const cv::Matx33d& F,
                          const Correspondence& c) {
   Triangulated out;
-  const cv::Vec3d x1(c.cam1.u, c.cam1.v, 1.0), x2(c.cam2.u, c.cam2.v, 1.0);
-  out.epipolar_px = 0.5 * (line_distance(F * x1, c.cam2) + line_distance(F.t() * x2, c.cam1));
+  triangulate(cal, F, &c, 1, &out);
+  return out;
+}
 
-  cv::Mat p1(1, 1, CV_64FC2, cv::Scalar(c.cam1.u, c.cam1.v));
-  cv::Mat p2(1, 1, CV_64FC2, cv::Scalar(c.cam2.u, c.cam2.v));
+void triangulate(const StereoCalibration& cal, const cv::Matx33d& F, const Correspondence* c, int n,
+                 Triangulated* out) {
+  if (n < 1) return;
+  cv::Mat p1(1, n, CV_64FC2), p2(1, n, CV_64FC2);
+  for (int i = 0; i < n; ++i) {
+    p1.at<cv::Vec2d>(i) = {c[i].cam1.u, c[i].cam1.v};
+    p2.at<cv::Vec2d>(i) = {c[i].cam2.u, c[i].cam2.v};
+  }
   cv::Mat n1, n2;
   cv::correctMatches(cv::Mat(F), p1, p2, n1, n2);
   const cv::Matx34d P1 = cal.K1 * cv::Matx34d::eye();
@@ -78,23 +85,32 @@ Triangulated triangulate(const StereoCalibration& cal, const cv::Matx33d& F,
     Rt(r, 3) = cal.T[r];
   }
   const cv::Matx34d P2 = cal.K2 * Rt;
+  std::vector<cv::Point2d> v1(static_cast<std::size_t>(n)), v2(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const cv::Vec2d q1 = n1.at<cv::Vec2d>(i), q2 = n2.at<cv::Vec2d>(i);
+    v1[static_cast<std::size_t>(i)] = {q1[0], q1[1]};
+    v2[static_cast<std::size_t>(i)] = {q2[0], q2[1]};
+  }
   cv::Mat X4;
-  const cv::Vec2d q1 = n1.at<cv::Vec2d>(0), q2 = n2.at<cv::Vec2d>(0);
-  std::vector<cv::Point2d> v1{{q1[0], q1[1]}}, v2{{q2[0], q2[1]}};
   cv::triangulatePoints(cv::Mat(P1), cv::Mat(P2), v1, v2, X4);
   X4.convertTo(X4, CV_64F);
-  const double w = X4.at<double>(3, 0);
-  if (!std::isfinite(w) || std::abs(w) < 1e-12) {
-    out.reprojection_px = std::numeric_limits<double>::infinity();
-    return out;
+  for (int i = 0; i < n; ++i) {
+    Triangulated& o = out[i];
+    o = Triangulated{};
+    const cv::Vec3d x1(c[i].cam1.u, c[i].cam1.v, 1.0), x2(c[i].cam2.u, c[i].cam2.v, 1.0);
+    o.epipolar_px = 0.5 * (line_distance(F * x1, c[i].cam2) + line_distance(F.t() * x2, c[i].cam1));
+    const double w = X4.at<double>(3, i);
+    if (!std::isfinite(w) || std::abs(w) < 1e-12) {
+      o.reprojection_px = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    o.X = {X4.at<double>(0, i) / w, X4.at<double>(1, i) / w, X4.at<double>(2, i) / w};
+    const cv::Vec3d X2 = cal.R * o.X + cal.T;
+    o.in_front = o.X[2] > 0 && X2[2] > 0;
+    const Pixel r1 = project_ideal(cal, 1, o.X), r2 = project_ideal(cal, 2, o.X);
+    o.reprojection_px = std::max(std::hypot(r1.u - c[i].cam1.u, r1.v - c[i].cam1.v),
+                                 std::hypot(r2.u - c[i].cam2.u, r2.v - c[i].cam2.v));
   }
-  out.X = {X4.at<double>(0, 0) / w, X4.at<double>(1, 0) / w, X4.at<double>(2, 0) / w};
-  const cv::Vec3d X2 = cal.R * out.X + cal.T;
-  out.in_front = out.X[2] > 0 && X2[2] > 0;
-  const Pixel r1 = project_ideal(cal, 1, out.X), r2 = project_ideal(cal, 2, out.X);
-  out.reprojection_px = std::max(std::hypot(r1.u - c.cam1.u, r1.v - c.cam1.v),
-                                 std::hypot(r2.u - c.cam2.u, r2.v - c.cam2.v));
-  return out;
 }
 
 }  // namespace spg::vision::detail

@@ -28,4 +28,9 @@ struct Triangulated {
 Triangulated triangulate(const StereoCalibration& cal, const cv::Matx33d& F,
                          const Correspondence& c);
 
+/// The same for n correspondences in one call of each OpenCV function (they treat every point
+/// on its own, so out[i] is triangulate(cal, F, c[i]); one call saves their per-call set-up).
+void triangulate(const StereoCalibration& cal, const cv::Matx33d& F, const Correspondence* c, int n,
+                 Triangulated* out);
+
 }  // namespace spg::vision::detail
