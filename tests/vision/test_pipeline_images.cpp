@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <tuple>
 
@@ -228,4 +229,34 @@ TEST(PipelineImages, LowContrastObjectGivesNoWidthButValidTips) {
   EXPECT_FALSE(m.has_object);
   EXPECT_EQ(m.object_reason, kEdgeNotFound);
   EXPECT_TRUE(std::isnan(m.object_width_mm));
+}
+
+TEST(PipelineImages, GreyImagesAreMeasuredAsTheirBgrConversion) {
+  // A grey camera's frame gives what the same frame converted to BGR gives: tips, edges, width.
+  const StereoCalibration cal = study_calibration_distorted();
+  RenderOptions o;
+  o.noise_sigma = 8;
+  o.blur_sigma = 1.0;
+  for (bool track : {false, true}) {
+    PipelineOptions po;
+    po.track_markers = track;
+    const StereoPipeline grey_pipe(cal, po), bgr_pipe(cal, po);
+    for (int k = 0; k < 3; ++k) {
+      const RenderedFrame f = render_stereo(cal, study_scene(0.5 * k), o, 40 + k);
+      StereoImages grey, bgr;
+      cv::cvtColor(f.images.cam1, grey.cam1, cv::COLOR_BGR2GRAY);
+      cv::cvtColor(f.images.cam2, grey.cam2, cv::COLOR_BGR2GRAY);
+      cv::cvtColor(grey.cam1, bgr.cam1, cv::COLOR_GRAY2BGR);
+      cv::cvtColor(grey.cam2, bgr.cam2, cv::COLOR_GRAY2BGR);
+      const FrameMeasurement a = grey_pipe.measure(grey), b = bgr_pipe.measure(bgr);
+      ASSERT_TRUE(a.valid && b.valid) << a.detail << " / " << b.detail;
+      ASSERT_TRUE(a.has_object && b.has_object) << a.object_detail << " / " << b.object_detail;
+      EXPECT_EQ(a.left_tip_mm, b.left_tip_mm);
+      EXPECT_EQ(a.right_tip_mm, b.right_tip_mm);
+      EXPECT_EQ(a.left_edge_mm, b.left_edge_mm);
+      EXPECT_EQ(a.right_edge_mm, b.right_edge_mm);
+      EXPECT_EQ(a.object_width_mm, b.object_width_mm);
+      EXPECT_NEAR(a.object_width_mm, f.truth.object_width_mm, 0.2);
+    }
+  }
 }

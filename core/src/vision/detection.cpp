@@ -32,11 +32,20 @@ inline double grey_at(const GreyRegion& g, double x, double y) {
   return (1 - fy) * ((1 - fx) * r0[c] + fx * r0[c + 1]) + fy * ((1 - fx) * r1[c] + fx * r1[c + 1]);
 }
 
+/// Bilinear BGR sample (image borders clamped); of a grey image, its grey level in every
+/// channel (the same values as the sample of the image converted to BGR).
 inline cv::Vec3d colour_at(const cv::Mat& c, double x, double y) {
   x = std::clamp(x, 0.0, c.cols - 1.001);
   y = std::clamp(y, 0.0, c.rows - 1.001);
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const double fx = x - x0, fy = y - y0;
+  if (c.channels() == 1) {
+    const uchar* r0 = c.ptr<uchar>(y0);
+    const uchar* r1 = c.ptr<uchar>(y0 + 1);
+    const double v = (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+                     fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+    return {v, v, v};
+  }
   const cv::Vec3b* r0 = c.ptr<cv::Vec3b>(y0);
   const cv::Vec3b* r1 = c.ptr<cv::Vec3b>(y0 + 1);
   cv::Vec3d out;

@@ -36,7 +36,8 @@ struct EdgePair {
   Pixel left, right;  ///< on the search line, pixel coordinates of the image searched
 };
 
-/// Search the object's two outer edges between tip pixels a (left) and b (right) on `bgr`: colour
+/// Search the object's two outer edges between tip pixels a (left) and b (right) on `bgr` (8-bit
+/// BGR, or grey: read as its conversion to BGR would be): colour
 /// profile along the line (extended outward by `margin` of the tip distance), background colour
 /// from the outer ends, object colour from the middle, sub-pixel crossings of the half level.
 EdgePair find_edges(const cv::Mat& bgr, const Pixel& a, const Pixel& b, double min_contrast);

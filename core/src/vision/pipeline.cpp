@@ -255,12 +255,9 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
   // Object edges along each view's (distorted) line between the tips.
   detail::EdgePair edges[2];
   for (int i = 0; i < 2; ++i) {
-    const cv::Mat bgr = views[i]->channels() == 3 ? *views[i] : cv::Mat();
-    cv::Mat colour = bgr;
-    if (colour.empty()) cv::cvtColor(*views[i], colour, cv::COLOR_GRAY2BGR);
     const Pixel a = detail::project_distorted(cal_, i + 1, m.left_tip_mm);
     const Pixel b = detail::project_distorted(cal_, i + 1, m.right_tip_mm);
-    edges[i] = detail::find_edges(colour, a, b, opt_.min_edge_contrast);
+    edges[i] = detail::find_edges(*views[i], a, b, opt_.min_edge_contrast);  // grey or BGR
     if (!edges[i].found) {
       m.object_reason = kEdgeNotFound;
       m.object_detail = "camera " + std::to_string(i + 1) + ": " + edges[i].detail;
