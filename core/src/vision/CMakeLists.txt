@@ -7,6 +7,7 @@ add_library(spg_vision STATIC
   triangulation.cpp
   detection.cpp
   pipeline.cpp
+  worker.cpp
   deflection.cpp
   image_header.cpp)
 add_library(spg::vision ALIAS spg_vision)

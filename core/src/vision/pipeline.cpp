@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <future>
+#include <functional>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
-#include <system_error>
 #include <tuple>
 
 #include "detection.hpp"
 #include "spg/core/error.hpp"
 #include "spg/vision/calibration.hpp"
 #include "triangulation.hpp"
+#include "worker.hpp"
 
 namespace spg::vision {
 namespace {
@@ -88,6 +88,7 @@ void add_edges(const StereoCalibration& cal, const cv::Matx33d& F, const Pipelin
 struct StereoPipeline::Tracker {
   std::mutex mutex;
   detail::TipMarkers last[2];  ///< found = false: no hint
+  detail::Worker worker;       ///< searches camera 2 (busy: another frame's; then both here)
 };
 
 StereoPipeline::StereoPipeline(StereoCalibration calibration, PipelineOptions options)
@@ -180,17 +181,11 @@ FrameMeasurement StereoPipeline::measure(const StereoImages& images) const {
     if (v.channels() == 3) cv::cvtColor(v, grey, cv::COLOR_BGR2GRAY);
     found[i] = detail::detect_tip_markers(grey, opt_);
   };
-  if (opt_.track_markers) {  // camera 2 on another thread while this one searches camera 1
-    std::future<void> second;
-    try {
-      second = std::async(std::launch::async, detect, 1);
-    } catch (const std::system_error&) {  // no thread to be had: one after the other
-    }
+  if (opt_.track_markers) {  // camera 2 on the worker while this thread searches camera 1
+    const std::function<void()> second = [&detect] { detect(1); };
+    detail::Handoff handoff(tracker_->worker, second);
     detect(0);
-    if (second.valid())
-      second.get();
-    else
-      detect(1);
+    handoff.finish();
     std::lock_guard<std::mutex> lock(tracker_->mutex);
     for (int i = 0; i < 2; ++i) {
       const bool both = found[i].left.found && found[i].right.found;
