@@ -3,7 +3,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <thread>
 #include <tuple>
+#include <vector>
 
 #include "spg/sim/renderer.hpp"
 #include "spg/vision/deflection.hpp"
@@ -257,6 +259,46 @@ TEST(PipelineImages, GreyImagesAreMeasuredAsTheirBgrConversion) {
       EXPECT_EQ(a.right_edge_mm, b.right_edge_mm);
       EXPECT_EQ(a.object_width_mm, b.object_width_mm);
       EXPECT_NEAR(a.object_width_mm, f.truth.object_width_mm, 0.2);
+    }
+  }
+}
+
+TEST(PipelineImages, ConcurrentFramesOnOnePipelineGiveTheFullFrameTips) {
+  // Two threads measure through one tracked pipeline (one hands camera 2 to the pipeline's
+  // worker while the other finds it busy and searches both itself; the hints interleave): each
+  // frame's tips are those of the full-frame search.
+  const StereoCalibration cal = study_calibration();
+  PipelineOptions full_o;
+  full_o.track_markers = false;
+  const StereoPipeline tracked(cal), full(cal, full_o);
+  RenderOptions o;
+  o.noise_sigma = 8;
+  o.blur_sigma = 1.0;
+  std::vector<RenderedFrame> frames;
+  for (int k = 0; k < 6; ++k) frames.push_back(render_stereo(cal, study_scene(0.5 * k), o, 60 + k));
+  std::vector<FrameMeasurement> expected;
+  for (const auto& f : frames) expected.push_back(full.measure(f.images));
+  std::vector<FrameMeasurement> got[2];
+  std::thread other([&] {
+    for (int r = 0; r < 3; ++r)
+      for (const auto& f : frames) got[1].push_back(tracked.measure(f.images));
+  });
+  for (int r = 0; r < 3; ++r)
+    for (auto f = frames.rbegin(); f != frames.rend(); ++f)
+      got[0].push_back(tracked.measure(f->images));
+  other.join();
+  for (int t = 0; t < 2; ++t) {
+    ASSERT_EQ(got[t].size(), 3 * frames.size());
+    for (std::size_t i = 0; i < got[t].size(); ++i) {
+      const std::size_t k = t == 1 ? i % frames.size() : frames.size() - 1 - i % frames.size();
+      ASSERT_TRUE(expected[k].valid && got[t][i].valid) << got[t][i].detail;
+      EXPECT_EQ(got[t][i].left_tip_mm, expected[k].left_tip_mm) << "thread " << t << " frame " << k;
+      EXPECT_EQ(got[t][i].right_tip_mm, expected[k].right_tip_mm)
+          << "thread " << t << " frame " << k;
+      EXPECT_EQ(got[t][i].has_object, expected[k].has_object);
+      if (expected[k].has_object) {
+        EXPECT_EQ(got[t][i].object_width_mm, expected[k].object_width_mm);
+      }
     }
   }
 }
