@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <string>
+#include <thread>
 #include <tuple>
+#include <vector>
 
 #include "spg/sim/renderer.hpp"
 #include "spg/vision/deflection.hpp"
@@ -228,4 +231,74 @@ TEST(PipelineImages, LowContrastObjectGivesNoWidthButValidTips) {
   EXPECT_FALSE(m.has_object);
   EXPECT_EQ(m.object_reason, kEdgeNotFound);
   EXPECT_TRUE(std::isnan(m.object_width_mm));
+}
+
+TEST(PipelineImages, GreyImagesAreMeasuredAsTheirBgrConversion) {
+  // A grey camera's frame gives what the same frame converted to BGR gives: tips, edges, width.
+  const StereoCalibration cal = study_calibration_distorted();
+  RenderOptions o;
+  o.noise_sigma = 8;
+  o.blur_sigma = 1.0;
+  for (bool track : {false, true}) {
+    PipelineOptions po;
+    po.track_markers = track;
+    const StereoPipeline grey_pipe(cal, po), bgr_pipe(cal, po);
+    for (int k = 0; k < 3; ++k) {
+      const RenderedFrame f = render_stereo(cal, study_scene(0.5 * k), o, 40 + k);
+      StereoImages grey, bgr;
+      cv::cvtColor(f.images.cam1, grey.cam1, cv::COLOR_BGR2GRAY);
+      cv::cvtColor(f.images.cam2, grey.cam2, cv::COLOR_BGR2GRAY);
+      cv::cvtColor(grey.cam1, bgr.cam1, cv::COLOR_GRAY2BGR);
+      cv::cvtColor(grey.cam2, bgr.cam2, cv::COLOR_GRAY2BGR);
+      const FrameMeasurement a = grey_pipe.measure(grey), b = bgr_pipe.measure(bgr);
+      ASSERT_TRUE(a.valid && b.valid) << a.detail << " / " << b.detail;
+      ASSERT_TRUE(a.has_object && b.has_object) << a.object_detail << " / " << b.object_detail;
+      EXPECT_EQ(a.left_tip_mm, b.left_tip_mm);
+      EXPECT_EQ(a.right_tip_mm, b.right_tip_mm);
+      EXPECT_EQ(a.left_edge_mm, b.left_edge_mm);
+      EXPECT_EQ(a.right_edge_mm, b.right_edge_mm);
+      EXPECT_EQ(a.object_width_mm, b.object_width_mm);
+      EXPECT_NEAR(a.object_width_mm, f.truth.object_width_mm, 0.2);
+    }
+  }
+}
+
+TEST(PipelineImages, ConcurrentFramesOnOnePipelineGiveTheFullFrameTips) {
+  // Two threads measure through one tracked pipeline (one hands camera 2 to the pipeline's
+  // worker while the other finds it busy and searches both itself; the hints interleave): each
+  // frame's tips are those of the full-frame search.
+  const StereoCalibration cal = study_calibration();
+  PipelineOptions full_o;
+  full_o.track_markers = false;
+  const StereoPipeline tracked(cal), full(cal, full_o);
+  RenderOptions o;
+  o.noise_sigma = 8;
+  o.blur_sigma = 1.0;
+  std::vector<RenderedFrame> frames;
+  for (int k = 0; k < 6; ++k) frames.push_back(render_stereo(cal, study_scene(0.5 * k), o, 60 + k));
+  std::vector<FrameMeasurement> expected;
+  for (const auto& f : frames) expected.push_back(full.measure(f.images));
+  std::vector<FrameMeasurement> got[2];
+  std::thread other([&] {
+    for (int r = 0; r < 3; ++r)
+      for (const auto& f : frames) got[1].push_back(tracked.measure(f.images));
+  });
+  for (int r = 0; r < 3; ++r)
+    for (auto f = frames.rbegin(); f != frames.rend(); ++f)
+      got[0].push_back(tracked.measure(f->images));
+  other.join();
+  for (int t = 0; t < 2; ++t) {
+    ASSERT_EQ(got[t].size(), 3 * frames.size());
+    for (std::size_t i = 0; i < got[t].size(); ++i) {
+      const std::size_t k = t == 1 ? i % frames.size() : frames.size() - 1 - i % frames.size();
+      ASSERT_TRUE(expected[k].valid && got[t][i].valid) << got[t][i].detail;
+      EXPECT_EQ(got[t][i].left_tip_mm, expected[k].left_tip_mm) << "thread " << t << " frame " << k;
+      EXPECT_EQ(got[t][i].right_tip_mm, expected[k].right_tip_mm)
+          << "thread " << t << " frame " << k;
+      EXPECT_EQ(got[t][i].has_object, expected[k].has_object);
+      if (expected[k].has_object) {
+        EXPECT_EQ(got[t][i].object_width_mm, expected[k].object_width_mm);
+      }
+    }
+  }
 }

@@ -25,8 +25,9 @@ TipMarkers detect_tip_markers(const cv::Mat& grey, const PipelineOptions& opt);
 
 /// The same search in a region around each marker's `previous` corners (both found), with the
 /// same refinement: true when both markers were found there exactly once and refined. False
-/// (out unspecified) means: search the full frame.
-bool detect_tip_markers_near(const cv::Mat& grey, const PipelineOptions& opt,
+/// (out unspecified) means: search the full frame. `image` is 8-bit grey or BGR: only the
+/// regions are converted to grey.
+bool detect_tip_markers_near(const cv::Mat& image, const PipelineOptions& opt,
                              const TipMarkers& previous, TipMarkers* out);
 
 struct EdgePair {
@@ -35,7 +36,8 @@ struct EdgePair {
   Pixel left, right;  ///< on the search line, pixel coordinates of the image searched
 };
 
-/// Search the object's two outer edges between tip pixels a (left) and b (right) on `bgr`: colour
+/// Search the object's two outer edges between tip pixels a (left) and b (right) on `bgr` (8-bit
+/// BGR, or grey: read as its conversion to BGR would be): colour
 /// profile along the line (extended outward by `margin` of the tip distance), background colour
 /// from the outer ends, object colour from the middle, sub-pixel crossings of the half level.
 EdgePair find_edges(const cv::Mat& bgr, const Pixel& a, const Pixel& b, double min_contrast);
