@@ -6,6 +6,7 @@ add_library(spg_server STATIC
   src/security.cpp
   src/telemetry_sink.cpp
   src/reflection_v1.cpp
+  src/health.cpp
   src/daemon.cpp
   src/supervisor.cpp)
 add_library(spg::server ALIAS spg_server)

@@ -2,7 +2,6 @@
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
-#include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -12,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-#include "grpc/health/v1/health.pb.h"
+#include "health.hpp"
 #include "reflection_v1.hpp"
 #include "security.hpp"
 #include "spg/access/lease.hpp"
@@ -100,6 +99,7 @@ struct Daemon::Impl {
   std::unique_ptr<api::AccessControl> access;
   std::unique_ptr<api::GripperService> service;
   std::unique_ptr<ReflectionV1> reflection_v1;
+  std::unique_ptr<HealthService> health;
   std::unique_ptr<grpc::Server> server;
   std::string address;
   int port = 0;
@@ -206,10 +206,9 @@ Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<
 
   d.access = std::make_unique<api::AccessControl>(std::move(access), d.leases.get());
   d.service = std::make_unique<api::GripperService>(*d.controller, *d.access);
-  grpc::EnableDefaultHealthCheckService(true);
-  // The default health service is not built on the C++ descriptors: naming one of health.proto's
-  // messages links its descriptor into the generated pool, which reflection serves.
-  (void)grpc::health::v1::HealthCheckRequest::descriptor();
+  // Our own sync health service (health.hpp), not gRPC's default callback one.
+  grpc::EnableDefaultHealthCheckService(false);
+  d.health = std::make_unique<HealthService>();
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   // No SO_REUSEPORT: a second spgd on a taken port must fail, not share the connections.
@@ -222,6 +221,7 @@ Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<
                                "grpc.reflection.v1alpha.ServerReflection",
                                grpc::reflection::v1::ServerReflection::service_full_name()});
   builder.RegisterService(d.reflection_v1.get());
+  builder.RegisterService(d.health.get());
   // CalibrateCamera carries its image pairs (api/requests.hpp kMaxRequestBytes).
   builder.SetMaxReceiveMessageSize(static_cast<int>(api::kMaxRequestBytes));
   d.server = builder.BuildAndStart();
@@ -231,10 +231,8 @@ Daemon::Daemon(DaemonConfig config, DaemonHooks hooks) : impl_(std::make_unique<
                                            " (address in use by another process, e.g. a second "
                                            "spgd, or not an address of this host)");
   }
-  if (auto* health = d.server->GetHealthCheckService()) {
-    health->SetServingStatus(true);
-    health->SetServingStatus(v1::Gripper::service_full_name(), true);
-  }
+  d.health->set_serving("", true);
+  d.health->set_serving(v1::Gripper::service_full_name(), true);
   d.address = cfg.listen.substr(0, cfg.listen.rfind(':')) + ":" + std::to_string(d.port);
   spdlog::info("spgd serving spg.v1.Gripper on {} (gripper {})", d.address, cfg.gripper_id);
 }
@@ -254,13 +252,14 @@ void Daemon::shutdown(std::chrono::milliseconds grace) {
   std::call_once(d.shutdown_once, [&] {
     spdlog::info("shutting down");
     d.supervisor->stop();  // no reactivation from here on
-    if (auto* health = d.server->GetHealthCheckService()) health->SetServingStatus(false);
+    d.health->set_serving(false);
     d.controller->vent_now();  // interrupts a running motion at once
     // Let the calls that run finish (an interrupted motion returns within a poll); idle client
     // connections are not calls and are closed at once.
     const auto until = std::chrono::steady_clock::now() + grace;
     while (d.service->in_flight() > 0 && std::chrono::steady_clock::now() < until)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    d.health->shutdown();  // ends the Watch calls, which Shutdown would wait for
     d.server->Shutdown(std::chrono::system_clock::now());
     d.server->Wait();
     d.controller->vent_now();
