@@ -2,7 +2,7 @@
 // idle, telemetry off) against the bare gRPC sync echo server (spg-bench-echo), both as their
 // own processes, run alternately in rounds in this one invocation; the echo answers with the
 // same request and reply sizes as the spg call it stands for. Rows (issue 15):
-//   latency     GetState p50 (and p99), one client thread
+//   latency     GetState p50 (and p99, mean), one client thread
 //   throughput  GetState calls/s at 1, 4, 16 client threads (a channel each), and the server's
 //               CPU per call (utime + stime of the process over the window / calls)
 //   grasp       dry-run Grasp p50 (force target, planned on the latest profile)
@@ -69,8 +69,13 @@ CallFactory spg_call(Request req, Method method) {
   };
 }
 
-/// p50 and p99 of `calls` sequential calls (after a warm-up), in microseconds.
-std::pair<double, double> latency(const Call& call, int calls, Table& t) {
+struct Latency {
+  double p50 = NAN, p99 = NAN;
+  double mean = NAN;  ///< what the throughput row sees: rare long calls weigh here, not in p50
+};
+
+/// p50, p99 and mean of `calls` sequential calls (after a warm-up), in microseconds.
+Latency latency(const Call& call, int calls, Table& t) {
   for (int i = 0; i < 50; ++i) call();
   std::vector<double> us;
   us.reserve(static_cast<std::size_t>(calls));
@@ -82,7 +87,10 @@ std::pair<double, double> latency(const Call& call, int calls, Table& t) {
     }
     us.push_back(us_between(a, Clock::now()));
   }
-  return {quantile(us, 0.5), quantile(us, 0.99)};
+  double sum = 0.0;
+  for (double v : us) sum += v;
+  return {quantile(us, 0.5), quantile(us, 0.99),
+          us.empty() ? NAN : sum / static_cast<double>(us.size())};
 }
 
 struct Throughput {
@@ -133,18 +141,22 @@ void latency_row(const std::string& work, const CallFactory& spg, const CallFact
                  const std::string& spg_addr, const std::string& echo_addr, const Plan& p,
                  const std::string& goal, Table& t) {
   const Call s = spg(channel(spg_addr)), e = echo(channel(echo_addr));
-  Pair p50, p99;
+  Pair p50, p99, mean;
   for (int r = 0; r < p.rounds; ++r) {
-    const auto es = latency(e, p.calls, t), ss = latency(s, p.calls, t);
-    p50.echo.push_back(es.first);
-    p50.spg.push_back(ss.first);
-    p99.echo.push_back(es.second);
-    p99.spg.push_back(ss.second);
+    const Latency es = latency(e, p.calls, t), ss = latency(s, p.calls, t);
+    p50.echo.push_back(es.p50);
+    p50.spg.push_back(ss.p50);
+    p99.echo.push_back(es.p99);
+    p99.spg.push_back(ss.p99);
+    mean.echo.push_back(es.mean);
+    mean.spg.push_back(ss.mean);
   }
   t.row(work + " p50", fmt("%.0f us", median(p50.spg)), fmt("echo %.0f us", median(p50.echo)),
         p50.ratio(), goal);
   t.row(work + " p99", fmt("%.0f us", median(p99.spg)), fmt("echo %.0f us", median(p99.echo)),
         p99.ratio(), "");
+  t.row(work + " mean", fmt("%.0f us", median(mean.spg)), fmt("echo %.0f us", median(mean.echo)),
+        mean.ratio(), "");
 }
 
 }  // namespace
