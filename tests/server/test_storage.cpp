@@ -89,6 +89,29 @@ TEST_F(TempDb, ModelRoundTripAndActivation) {
   EXPECT_TRUE(all.next_page_token.empty());
 }
 
+// The active model is kept in memory once read: every change of a finger's active model (and a
+// model added in the place of a deleted one) must show in the next read.
+TEST_F(TempDb, ActiveModelReadsFollowEveryChange) {
+  Storage s(path());
+  const auto a = s.add_model(model("a", -0.03), true);
+  EXPECT_EQ(s.active_model(FingerSide::kLeft).name, "a");
+  EXPECT_EQ(s.active_model(FingerSide::kRight).name, "a");
+  const auto b = s.add_model(model("b", -0.04), true, {}, FingerSide::kLeft);
+  EXPECT_EQ(s.active_model(FingerSide::kLeft).name, "b");
+  EXPECT_DOUBLE_EQ(s.active_model(FingerSide::kLeft).model.lines().at(0).slope_n_per_mm, -0.04);
+  EXPECT_EQ(s.active_model(FingerSide::kRight).name, "a");
+  s.set_active_model(a.id, FingerSide::kLeft);
+  EXPECT_EQ(s.active_model(FingerSide::kLeft).id, a.id);
+  s.delete_model(b.id);
+  const auto c = s.add_model(model("c", -0.05), true, {}, FingerSide::kRight);
+  const auto right = s.active_model(FingerSide::kRight);
+  EXPECT_EQ(right.id, c.id);
+  EXPECT_EQ(right.name, "c");
+  EXPECT_DOUBLE_EQ(right.model.lines().at(0).slope_n_per_mm, -0.05);
+  EXPECT_TRUE(right.active);
+  EXPECT_EQ(s.active_model(FingerSide::kLeft).name, "a");
+}
+
 TEST_F(TempDb, UnknownIdsAreNotFoundAndChangeNothing) {
   Storage s(path());
   const auto a = s.add_model(model("a", -0.03), true);

@@ -237,6 +237,8 @@ sqlite3_stmt* Storage::prepared(const char* sql) const {
 }
 
 void Storage::load_cache_locked() {
+  active_left_model_.reset();
+  active_right_model_.reset();
   Stmt left(db_, "SELECT value FROM meta WHERE key='active_model_id_left'");
   active_left_id_.reset();
   if (left.step()) active_left_id_ = left.text(0);
@@ -333,8 +335,14 @@ bool Storage::is_active_locked(const std::string& id) const {
 }
 
 void Storage::set_active_cache_locked(const std::string& id, FingerSide side) {
-  if (side != FingerSide::kRight) active_left_id_ = id;
-  if (side != FingerSide::kLeft) active_right_id_ = id;
+  if (side != FingerSide::kRight) {
+    active_left_id_ = id;
+    active_left_model_.reset();
+  }
+  if (side != FingerSide::kLeft) {
+    active_right_id_ = id;
+    active_right_model_.reset();
+  }
 }
 
 StoredModel Storage::add_model(StoredModel model, bool activate, const std::string& operation_id,
@@ -396,7 +404,11 @@ StoredModel Storage::active_model(FingerSide side) const {
         std::string("no SPA model is active for the ") +
             domain::to_string(side == FingerSide::kRight ? FingerSide::kRight : FingerSide::kLeft) +
             " finger");
-  return get_model_locked(*id);
+  // A model's record never changes and an active model cannot be deleted; the cache is reset
+  // whenever the finger's active model changes (set_active_cache_locked, load_cache_locked).
+  auto& cached = side == FingerSide::kRight ? active_right_model_ : active_left_model_;
+  if (!cached) cached = std::make_shared<const StoredModel>(get_model_locked(*id));
+  return *cached;
 }
 
 StoredModel Storage::set_active_model(const std::string& id, FingerSide side) {

@@ -5,8 +5,9 @@
 // Items are kept as serialised spg.v1 messages plus indexed columns, but the API speaks the
 // domain's records (spg/domain/records.hpp). Every write is one transaction: a failed write leaves
 // the stored data as it was. Thread safe (one connection, serialised by a mutex). The active model
-// id, the latest profile (id and record) and the last operation row are kept in memory by the
-// writers, so state reads and plans never query; statements are prepared once and reused.
+// ids, the latest profile (id and record) and the last operation row are kept in memory by the
+// writers, so state reads and plans never query; each finger's active model record is kept once
+// read (until its finger's active model changes); statements are prepared once and reused.
 //
 // Ids are canonical: "model-<n>", "profile-<n>", "op-<n>" with n a decimal without leading zeros;
 // any other spelling is not found. Listings are newest first (templates by label) and paged:
@@ -61,8 +62,8 @@ class Storage {
                         FingerSide side = FingerSide::kBoth);
   StoredModel get_model(const std::string& id) const;
   Page<StoredModel> list_models(const PageRequest& page) const;  ///< without rejected points
-  /// The active model of a finger (each finger has one; kBoth reads the left finger's).
-  /// Throws spg::FailedPrecondition("NO_ACTIVE_MODEL").
+  /// The active model of a finger (each finger has one; kBoth reads the left finger's), from
+  /// memory after the first read. Throws spg::FailedPrecondition("NO_ACTIVE_MODEL").
   StoredModel active_model(FingerSide side = FingerSide::kLeft) const;
   std::optional<std::string> active_model_id(FingerSide side = FingerSide::kLeft) const;
   /// Makes the model the active one of `side` only; kBoth: of both fingers.
@@ -128,8 +129,10 @@ class Storage {
 
   mutable std::mutex mutex_;
   sqlite3* db_ = nullptr;
-  std::optional<std::string> active_left_id_;            ///< cache, written under mutex_
-  std::optional<std::string> active_right_id_;           ///< cache, written under mutex_
+  std::optional<std::string> active_left_id_;   ///< cache, written under mutex_
+  std::optional<std::string> active_right_id_;  ///< cache, written under mutex_
+  /// The records of active_left_id_ / active_right_id_ once read (reset when they change).
+  mutable std::shared_ptr<const StoredModel> active_left_model_, active_right_model_;
   std::optional<std::string> latest_profile_id_;         ///< cache, written under mutex_
   std::shared_ptr<const StoredProfile> latest_profile_;  ///< cache of that record
   std::optional<std::string> active_calibration_id_;     ///< cache, written under mutex_
