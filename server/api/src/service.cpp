@@ -1,12 +1,5 @@
 #include "spg/api/service.hpp"
 
-#include <google/protobuf/descriptor.h>
-
-#include <set>
-#include <stdexcept>
-#include <string>
-#include <utility>
-
 #include "spg/api/requests.hpp"
 #include "spg/api/status.hpp"
 #include "spg/wire/convert.hpp"
@@ -42,70 +35,6 @@ void fill(const domain::Page<Record>& page, Response* r, Field* field) {
 }
 
 }  // namespace
-
-GripperService::GripperService(domain::Controller& controller) : ctl_(controller), access_(open_) {
-  add_methods();
-}
-
-GripperService::GripperService(domain::Controller& controller, const AccessControl& access)
-    : ctl_(controller), access_(access) {
-  add_methods();
-}
-
-bool GripperService::RawUnary::Read(google::protobuf::MessageLite* message) const {
-  if (!request_->Valid()) return false;  // the client sent no message
-  grpc::ByteBuffer bytes(*request_);     // shares the slices; parsing consumes the copy
-  return grpc::SerializationTraits<google::protobuf::MessageLite>::Deserialize(&bytes, message)
-      .ok();
-}
-
-bool GripperService::RawUnary::Write(const google::protobuf::MessageLite& message) {
-  bool own = false;
-  return grpc::SerializationTraits<google::protobuf::MessageLite>::Serialize(message, response_,
-                                                                             &own)
-      .ok();
-}
-
-void GripperService::add_methods() {
-  using grpc::internal::RpcMethod;
-  using grpc::internal::RpcServiceMethod;
-  std::set<std::pair<std::string, bool>> served;  // path, server streaming
-  // The request and response stay bytes for gRPC; serve() parses and serializes.
-#define SPG_API_ADD_UNARY(Method, Req, Resp)                                                    \
-  AddMethod(new RpcServiceMethod(                                                               \
-      "/spg.v1.Gripper/" #Method, RpcMethod::NORMAL_RPC,                                        \
-      new grpc::internal::RpcMethodHandler<GripperService, grpc::ByteBuffer, grpc::ByteBuffer>( \
-          [](GripperService* s, Ctx* c, const grpc::ByteBuffer* q, grpc::ByteBuffer* r) {       \
-            RawUnary call(q, r);                                                                \
-            return s->serve<Req, Resp>(c, &call);                                               \
-          },                                                                                    \
-          this)));                                                                              \
-  served.emplace("/spg.v1.Gripper/" #Method, false);
-  SPG_API_UNARY_METHODS(SPG_API_ADD_UNARY)
-#undef SPG_API_ADD_UNARY
-  // Split streamed, as the generated SplitStreamedService registers them (gRPC's server sees a
-  // bidi stream with one read).
-#define SPG_API_ADD_STREAM(Method, Req, Event)                                                   \
-  AddMethod(new RpcServiceMethod("/spg.v1.Gripper/" #Method "Stream", RpcMethod::BIDI_STREAMING, \
-                                 new grpc::internal::SplitServerStreamingHandler<Req, Event>(    \
-                                     [this](Ctx* c, Split<Req, Event>* s) {                      \
-                                       return serve_stream<Req, Event>(c, s, #Method "Stream");  \
-                                     })));                                                       \
-  served.emplace("/spg.v1.Gripper/" #Method "Stream", true);
-  SPG_API_STREAM_METHODS(SPG_API_ADD_STREAM)
-#undef SPG_API_ADD_STREAM
-  const auto* service = google::protobuf::DescriptorPool::generated_pool()->FindServiceByName(
-      v1::Gripper::service_full_name());
-  if (service == nullptr) throw std::logic_error("no descriptor of spg.v1.Gripper");
-  for (int i = 0; i < service->method_count(); ++i) {
-    const auto* m = service->method(i);
-    const std::string path = "/" + service->full_name() + "/" + m->name();
-    if (served.count({path, m->server_streaming()}) == 0)
-      throw std::logic_error("GripperService does not serve " + path + " as its descriptor has it");
-  }
-  if (served.size() != static_cast<std::size_t>(service->method_count()))
-    throw std::logic_error("GripperService serves methods spg.v1.Gripper does not have");
-}
 
 void GripperService::handle(Ctx* c, const v1::FitSPAModelRequest& q, v1::FitSPAModelResponse* r,
                             const ProgressFn& progress) {

@@ -1,22 +1,20 @@
 #pragma once
-// The gRPC adapter. The unary methods are plain sync unary methods whose request and response are
-// gRPC's raw grpc::ByteBuffer (the same paths, messages and sync threads for clients; the request
-// arrives with the call and the response goes out with the status in one batch) so that the
+// The gRPC adapter. gRPC serves every method "streamed unary" (generated StreamedUnaryService:
+// same service, methods and messages for clients, still the sync server's threads) so that the
 // handler parses the request itself: bytes that are not a valid message (or a string field that
 // is not UTF-8) are INVALID_ARGUMENT MALFORMED_REQUEST with the ErrorDetail trailer, not gRPC's
-// bare INTERNAL. serve() runs the one access check (access.hpp: identity, the method's role, the
-// lease) on the method's name, then parses (RawUnary::Read), calls the typed handle() overload
-// (converts the request with requests.hpp, calls the domain, converts the result) and serializes
-// the response (RawUnary::Write), inside run_rpc() (status.hpp), which maps every failure. The
-// *Stream methods (split streamed, as the generated SplitStreamedService serves them) do the same
-// for the three long operations, writing each domain::Progress as it happens, then the result.
-// The service registers its methods itself (grpc::Service::AddMethod, the generated method
-// handlers' types); the constructor checks them against spg.v1.Gripper's descriptor.
+// bare INTERNAL. serve() reads, calls the typed handle() overload (converts the request with
+// requests.hpp, calls the domain, converts the result) and writes the response, inside run_rpc()
+// (status.hpp), which maps every failure. The *Stream methods (split streamed) do the same for
+// the three long operations, writing each domain::Progress as it happens, then the result.
+// Before reading, serve() runs the one access check (access.hpp: identity, the method's role, the
+// lease) on the method's name.
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <type_traits>
 
 #include "spg/api/access.hpp"
 #include "spg/api/requests.hpp"
@@ -29,74 +27,61 @@ namespace spg::api {
 /// Thrown when a request's bytes do not parse as `type_name`: INVALID_ARGUMENT MALFORMED_REQUEST.
 [[noreturn]] void throw_malformed(const std::string& type_name);
 
-// Every unary method: its name, request and response.
-#define SPG_API_UNARY_METHODS(X)                                              \
-  X(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelResponse)             \
-  X(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessResponse)    \
-  X(Grasp, v1::GraspRequest, v1::GraspResponse)                               \
-  X(Release, v1::ReleaseRequest, v1::ReleaseResponse)                         \
-  X(Stop, v1::StopRequest, v1::StopResponse)                                  \
-  X(GetState, v1::GetStateRequest, v1::GetStateResponse)                      \
-  X(GetInfo, v1::GetInfoRequest, v1::GetInfoResponse)                         \
-  X(ListModels, v1::ListModelsRequest, v1::ListModelsResponse)                \
-  X(GetModel, v1::GetModelRequest, v1::SpaModel)                              \
-  X(SetActiveModel, v1::SetActiveModelRequest, v1::SpaModel)                  \
-  X(ListProfiles, v1::ListProfilesRequest, v1::ListProfilesResponse)          \
-  X(GetProfile, v1::GetProfileRequest, v1::StiffnessProfile)                  \
-  X(ListTemplates, v1::ListTemplatesRequest, v1::ListTemplatesResponse)       \
-  X(GetTemplate, v1::GetTemplateRequest, v1::StiffnessTemplate)               \
-  X(ImportTemplate, v1::ImportTemplateRequest, v1::ImportTemplateResponse)    \
-  X(ListOperations, v1::ListOperationsRequest, v1::ListOperationsResponse)    \
-  X(DeleteModel, v1::DeleteModelRequest, google::protobuf::Empty)             \
-  X(DeleteProfile, v1::DeleteProfileRequest, google::protobuf::Empty)         \
-  X(DeleteTemplate, v1::DeleteTemplateRequest, google::protobuf::Empty)       \
-  X(CalibrateCamera, v1::CalibrateCameraRequest, v1::CalibrateCameraResponse) \
-  X(AcquireLease, v1::AcquireLeaseRequest, v1::AcquireLeaseResponse)          \
-  X(RetainLease, v1::RetainLeaseRequest, v1::RetainLeaseResponse)             \
-  X(ReturnLease, v1::ReturnLeaseRequest, v1::ReturnLeaseResponse)             \
-  X(TakeLease, v1::TakeLeaseRequest, v1::TakeLeaseResponse)
-// Every streamed operation: the unary method's name (the stream is Method "Stream"), request
-// and event.
-#define SPG_API_STREAM_METHODS(X)                                       \
-  X(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelEvent)          \
-  X(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessEvent) \
-  X(Grasp, v1::GraspRequest, v1::GraspEvent)
-
-class GripperService final : public grpc::Service {
+class GripperService final : public v1::Gripper::StreamedService {
  public:
   /// Open access (every caller the anonymous admin, no leases): in-process tests, the fuzzer.
-  explicit GripperService(domain::Controller& controller);
+  explicit GripperService(domain::Controller& controller) : ctl_(controller), access_(open_) {}
   /// access must outlive the service.
-  GripperService(domain::Controller& controller, const AccessControl& access);
+  GripperService(domain::Controller& controller, const AccessControl& access)
+      : ctl_(controller), access_(access) {}
 
+  template <class Req, class Resp>
+  using Stream = grpc::ServerUnaryStreamer<Req, Resp>;
   using Ctx = grpc::ServerContext;
   using Empty = google::protobuf::Empty;
+  // What gRPC calls: check access, read, handle, write (serve below); method_of() names the
+  // method of each request type for the access check.
+#define SPG_API_UNARY(Method, Req, Resp)                                                       \
+  grpc::Status Streamed##Method(Ctx* c, Stream<Req, Resp>* s) override { return serve(c, s); } \
+  static constexpr const char* method_of(const Req*) { return #Method; }
+  SPG_API_UNARY(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelResponse)
+  SPG_API_UNARY(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessResponse)
+  SPG_API_UNARY(Grasp, v1::GraspRequest, v1::GraspResponse)
+  SPG_API_UNARY(Release, v1::ReleaseRequest, v1::ReleaseResponse)
+  SPG_API_UNARY(Stop, v1::StopRequest, v1::StopResponse)
+  SPG_API_UNARY(GetState, v1::GetStateRequest, v1::GetStateResponse)
+  SPG_API_UNARY(GetInfo, v1::GetInfoRequest, v1::GetInfoResponse)
+  SPG_API_UNARY(ListModels, v1::ListModelsRequest, v1::ListModelsResponse)
+  SPG_API_UNARY(GetModel, v1::GetModelRequest, v1::SpaModel)
+  SPG_API_UNARY(SetActiveModel, v1::SetActiveModelRequest, v1::SpaModel)
+  SPG_API_UNARY(ListProfiles, v1::ListProfilesRequest, v1::ListProfilesResponse)
+  SPG_API_UNARY(GetProfile, v1::GetProfileRequest, v1::StiffnessProfile)
+  SPG_API_UNARY(ListTemplates, v1::ListTemplatesRequest, v1::ListTemplatesResponse)
+  SPG_API_UNARY(GetTemplate, v1::GetTemplateRequest, v1::StiffnessTemplate)
+  SPG_API_UNARY(ImportTemplate, v1::ImportTemplateRequest, v1::ImportTemplateResponse)
+  SPG_API_UNARY(ListOperations, v1::ListOperationsRequest, v1::ListOperationsResponse)
+  SPG_API_UNARY(DeleteModel, v1::DeleteModelRequest, Empty)
+  SPG_API_UNARY(DeleteProfile, v1::DeleteProfileRequest, Empty)
+  SPG_API_UNARY(DeleteTemplate, v1::DeleteTemplateRequest, Empty)
+  SPG_API_UNARY(CalibrateCamera, v1::CalibrateCameraRequest, v1::CalibrateCameraResponse)
+  SPG_API_UNARY(AcquireLease, v1::AcquireLeaseRequest, v1::AcquireLeaseResponse)
+  SPG_API_UNARY(RetainLease, v1::RetainLeaseRequest, v1::RetainLeaseResponse)
+  SPG_API_UNARY(ReturnLease, v1::ReturnLeaseRequest, v1::ReturnLeaseResponse)
+  SPG_API_UNARY(TakeLease, v1::TakeLeaseRequest, v1::TakeLeaseResponse)
+#undef SPG_API_UNARY
   template <class Req, class Event>
   using Split = grpc::ServerSplitStreamer<Req, Event>;
-
-  /// A unary call's request and response as gRPC's raw unary handler hands them over. Read
-  /// parses the request bytes (false: they do not parse, or there are none); Write serializes
-  /// the response (false: it cannot be serialized).
-  class RawUnary {
-   public:
-    RawUnary(const grpc::ByteBuffer* request, grpc::ByteBuffer* response)
-        : request_(request), response_(response) {}
-    bool Read(google::protobuf::MessageLite* message) const;
-    bool Write(const google::protobuf::MessageLite& message);
-
-   private:
-    const grpc::ByteBuffer* request_;
-    grpc::ByteBuffer* response_;
-  };
-
-  // method_of() names the method of each request type for the access check.
-#define SPG_API_METHOD_OF(Method, Req, Resp) \
-  static constexpr const char* method_of(const Req*) { return #Method; }
-  SPG_API_UNARY_METHODS(SPG_API_METHOD_OF)
-#undef SPG_API_METHOD_OF
+#define SPG_API_STREAM(Method, Req, Event)                                       \
+  grpc::Status Streamed##Method##Stream(Ctx* c, Split<Req, Event>* s) override { \
+    return serve_stream<Req, Event>(c, s, #Method "Stream");                     \
+  }
+  SPG_API_STREAM(FitSPAModel, v1::FitSPAModelRequest, v1::FitSPAModelEvent)
+  SPG_API_STREAM(SenseStiffness, v1::SenseStiffnessRequest, v1::SenseStiffnessEvent)
+  SPG_API_STREAM(Grasp, v1::GraspRequest, v1::GraspEvent)
+#undef SPG_API_STREAM
 
   /// One unary call on any stream with `bool Read(Req*)` (false: the bytes do not parse) and
-  /// `bool Write(const Resp&)`: RawUnary (what gRPC calls), or the request fuzzer's bytes.
+  /// `bool Write(const Resp&)`: gRPC's ServerUnaryStreamer, or the request fuzzer's bytes.
   /// The response is written only when the status is OK.
   template <class Req, class Resp, class S>
   grpc::Status serve(Ctx* ctx, S* stream) noexcept;
@@ -110,9 +95,10 @@ class GripperService final : public grpc::Service {
   std::size_t in_flight() const noexcept { return in_flight_.load(); }
 
  private:
-  /// Registers every method of spg.v1.Gripper; throws std::logic_error when the descriptor has
-  /// a method this service does not serve (or serves with another kind).
-  void add_methods();
+  template <class Req, class Resp>
+  grpc::Status serve(Ctx* ctx, Stream<Req, Resp>* stream) noexcept {
+    return serve<Req, Resp, Stream<Req, Resp>>(ctx, stream);
+  }
 
   /// Counts a call in in_flight_ while it runs.
   struct Counted {
@@ -170,9 +156,12 @@ grpc::Status GripperService::serve(Ctx* ctx, S* stream) noexcept {
     if (!stream->Read(&request)) throw_malformed(Req::default_instance().GetTypeName());
     handle(ctx, request, &response);
   });
-  // Sent with the status in one batch. A response that cannot be serialized (over 2 GiB) is not
-  // sent: the client's call fails.
-  if (status.ok()) stream->Write(response);
+  if (status.ok()) {  // false: the client has gone; nothing to do
+    if constexpr (std::is_same_v<S, Stream<Req, Resp>>)
+      stream->WriteLast(response, grpc::WriteOptions());  // sent with the status, as unary is
+    else
+      stream->Write(response);
+  }
   return status;
 }
 
