@@ -12,7 +12,7 @@ add_executable(test_server_service test_service_errors.cpp test_service_motion.c
   test_service_limits.cpp test_service_counts.cpp test_service_malformed.cpp
   test_service_standard_status.cpp test_service_progress.cpp test_service_camera.cpp)
 target_link_libraries(test_server_service PRIVATE spg_server GTest::gtest_main spg_warnings
-  spg::sim spg::test_support opencv_imgcodecs)
+  spg::sim spg::test_support opencv_imgcodecs spg_grpc_health_proto)
 target_compile_definitions(test_server_service PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
 gtest_discover_tests(test_server_service PROPERTIES LABELS integration RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 60)

@@ -6,8 +6,10 @@
 #include <condition_variable>
 #include <limits>
 #include <mutex>
+#include <thread>
 #include <utility>
 
+#include "grpc/health/v1/health.grpc.pb.h"
 #include "service_fixture.hpp"
 
 namespace spg::server::testing {
@@ -253,6 +255,47 @@ TEST_F(ServiceTest, HealthServiceServes) {
   std::string bytes;
   for (const auto& s : slices) bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
   EXPECT_EQ(bytes, std::string("\x08\x01", 2));  // status: SERVING
+}
+
+// spgd's own health service (server/daemon/src/health.hpp) answers as gRPC's default one did.
+TEST_F(ServiceTest, HealthCheckAndWatchFollowTheServingStatus) {
+  namespace health = grpc::health::v1;
+  auto stub = health::Health::NewStub(
+      grpc::CreateChannel(daemon_->address(), grpc::InsecureChannelCredentials()));
+  const auto deadline = [] { return std::chrono::system_clock::now() + std::chrono::seconds(30); };
+  health::HealthCheckRequest unknown;
+  unknown.set_service("no.such.Service");
+  {
+    grpc::ClientContext c;
+    c.set_deadline(deadline());
+    health::HealthCheckResponse r;
+    EXPECT_EQ(stub->Check(&c, unknown, &r).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  {
+    grpc::ClientContext c;
+    c.set_deadline(deadline());
+    auto unknown_watch = stub->Watch(&c, unknown);
+    health::HealthCheckResponse r;
+    ASSERT_TRUE(unknown_watch->Read(&r));
+    EXPECT_EQ(r.status(), health::HealthCheckResponse::SERVICE_UNKNOWN);
+    c.TryCancel();
+    while (unknown_watch->Read(&r)) {
+    }
+    EXPECT_EQ(unknown_watch->Finish().error_code(), grpc::StatusCode::CANCELLED);
+  }
+  grpc::ClientContext c;
+  c.set_deadline(deadline());
+  health::HealthCheckRequest gripper;
+  gripper.set_service(v1::Gripper::service_full_name());
+  auto watch = stub->Watch(&c, gripper);
+  health::HealthCheckResponse r;
+  ASSERT_TRUE(watch->Read(&r));
+  EXPECT_EQ(r.status(), health::HealthCheckResponse::SERVING);
+  // The shutdown ends the watch (after NOT_SERVING, unless the server's cancellation is first).
+  std::thread stopper([this] { daemon_->shutdown(); });
+  while (watch->Read(&r)) EXPECT_EQ(r.status(), health::HealthCheckResponse::NOT_SERVING);
+  EXPECT_FALSE(watch->Finish().ok());
+  stopper.join();
 }
 
 }  // namespace
