@@ -27,7 +27,8 @@ struct ObjectDynamics {
 /// prepended) smoothed at each table deformation by a tricube-weighted local quadratic over
 /// 2 * half_window_mm (shifted, not shrunk, near 0; the table continued by its tail line beyond its
 /// end), then a monotone cubic Hermite (Fritsch-Carlson) through those values and slopes: C1,
-/// non-decreasing, 0 at 0. Beyond the table: linear with the slope of its last 1 mm.
+/// non-decreasing, 0 at 0. Beyond the table: linear, continuing the last knot's slope (the
+/// table's last 1 mm slope, unless the monotone limit lowered it).
 class TubeCurve {
  public:
   TubeCurve() = default;
