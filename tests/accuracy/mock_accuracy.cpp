@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "spg/core/planner.hpp"
@@ -131,8 +132,7 @@ GraspRun grasp_once(const Tube& tube, unsigned seed, bool force_target, double f
 }
 
 double resolved_static_stiffness(const Tube& tube, double x0, double h) {
-  const drivers::MockConfig config = mock_config(tube, 1);
-  const auto backbone = [&](double x) { return drivers::mock_static_force_n(config, x); };
+  const std::function<double(double)> backbone = drivers::mock_static_curve(mock_config(tube, 1));
   // Normal equations of F = c0 + c1 u + c2 u^2, u = x - x0 (Cramer's rule, 3x3).
   double s[5] = {0, 0, 0, 0, 0}, b[3] = {0, 0, 0};
   for (double x = std::max(0.0, x0 - h); x <= x0 + h + 1e-9; x += 0.01) {

@@ -37,7 +37,7 @@ struct StepError {
 };
 
 /// Slope at x of the least-squares quadratic through the tube's static curve (the mock's
-/// backbone, drivers::mock_static_force_n) sampled every 0.01 mm over [max(0, x - h), x + h].
+/// backbone, drivers::mock_static_curve) sampled every 0.01 mm over [max(0, x - h), x + h].
 double resolved_static_stiffness(const Tube& tube, double x_mm, double half_width_mm = 1.0);
 
 struct SweepRun {

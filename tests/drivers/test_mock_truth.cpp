@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "procedure_shim.hpp"
 #include "spg/core/study_tables.hpp"
@@ -152,8 +153,9 @@ TEST(MockTruth, CompressionTestTemplateIsMeasuredFromTheMock) {
   EXPECT_EQ(exact.label, "medium");
   // Without creep and noise the stage reads the mock's static curve, which is the table smoothed
   // (within 0.02 N of it, tested below).
+  const auto backbone = mock_static_curve(c);
   for (const auto& p : exact.points) {
-    EXPECT_NEAR(p.force_n, mock_static_force_n(c, p.deformation_mm), 1e-12);
+    EXPECT_NEAR(p.force_n, backbone(p.deformation_mm), 1e-12);
     EXPECT_NEAR(p.force_n, table.at(p.deformation_mm), 0.02);
   }
   // With creep and noise (the defaults) the stepwise test reads above the static curve, by less
@@ -180,13 +182,14 @@ TEST(MockTruth, UnsmoothedTubeIsTheTableWithARunningMaximum) {
   for (int t = 0; t < 4; ++t) {
     MockConfig c = stepped(kTubeObjects[t]);
     c.tube_smoothing_mm = 0.0;
+    const auto backbone = mock_static_curve(c);
     const test::Curve table = test::compression_curve(kTubes[t]);
     double running_max = 0.0;
     for (size_t i = 0; i < table.x.size(); ++i) {
       running_max = std::max(running_max, table.y[i]);
-      EXPECT_NEAR(mock_static_force_n(c, table.x[i]), running_max, 1e-12) << kTubes[t];
+      EXPECT_NEAR(backbone(table.x[i]), running_max, 1e-12) << kTubes[t];
     }
-    EXPECT_EQ(mock_static_force_n(c, 0.0), 0.0);
+    EXPECT_EQ(backbone(0.0), 0.0);
   }
 }
 
@@ -195,14 +198,15 @@ TEST(MockTruth, UnsmoothedTubeIsTheTableWithARunningMaximum) {
 // table interpolated linearly has a slope that jumps at every 0.1 mm reading.
 TEST(MockTruth, SmoothedTubeStaysWithinTheLoadCellsAccuracyOfTheTable) {
   for (int t = 0; t < 4; ++t) {
-    const MockConfig c = stepped(kTubeObjects[t]);
-    MockConfig linear = c;
-    linear.tube_smoothing_mm = 0.0;
+    MockConfig c = stepped(kTubeObjects[t]);
+    const auto smooth = mock_static_curve(c);
+    c.tube_smoothing_mm = 0.0;
+    const auto linear = mock_static_curve(c);
     const test::Curve table = test::compression_curve(kTubes[t]);
     double sq = 0.0, worst = 0.0, running_max = 0.0;
     for (size_t i = 0; i < table.x.size(); ++i) {
       running_max = std::max(running_max, table.y[i]);  // the thin tube's last reading dips
-      const double e = mock_static_force_n(c, table.x[i]) - running_max;
+      const double e = smooth(table.x[i]) - running_max;
       sq += e * e;
       worst = std::max(worst, std::fabs(e));
     }
@@ -210,16 +214,16 @@ TEST(MockTruth, SmoothedTubeStaysWithinTheLoadCellsAccuracyOfTheTable) {
     std::printf("  %s: smoothed - table rms %.4f N, max %.4f N\n", kTubes[t], rms, worst);
     EXPECT_LT(rms, 0.0065) << kTubes[t];
     EXPECT_LT(worst, 0.03) << kTubes[t];
-    EXPECT_EQ(mock_static_force_n(c, 0.0), 0.0);
+    EXPECT_EQ(smooth(0.0), 0.0);
     // Slope jumps across each reading (0.1 .. 7 mm): finite differences 1e-4 mm either side.
     const double h = 1e-4;
     double jump = 0.0, jump_linear = 0.0, previous = 0.0;
     for (int k = 1; k <= 70; ++k) {
       const double x = 0.1 * k;
-      const auto slope = [&](const MockConfig& m, double a, double b) {
-        return (mock_static_force_n(m, b) - mock_static_force_n(m, a)) / (b - a);
+      const auto slope = [](const std::function<double(double)>& f, double a, double b) {
+        return (f(b) - f(a)) / (b - a);
       };
-      jump = std::max(jump, std::fabs(slope(c, x, x + h) - slope(c, x - h, x)));
+      jump = std::max(jump, std::fabs(slope(smooth, x, x + h) - slope(smooth, x - h, x)));
       jump_linear =
           std::max(jump_linear, std::fabs(slope(linear, x, x + h) - slope(linear, x - h, x)));
     }
@@ -228,7 +232,7 @@ TEST(MockTruth, SmoothedTubeStaysWithinTheLoadCellsAccuracyOfTheTable) {
     EXPECT_LT(jump, 0.01) << kTubes[t];
     EXPECT_GT(jump_linear, 0.2) << kTubes[t];
     for (double x = 0.0; x <= 8.0; x += 0.005) {
-      const double f = mock_static_force_n(c, x);
+      const double f = smooth(x);
       EXPECT_GE(f, previous - 1e-12) << kTubes[t] << " at " << x;
       previous = f;
     }
@@ -242,12 +246,13 @@ TEST(MockTruth, TruthStiffnessIsTheSlopeOfTheStaticCurve) {
   MockDriver d(c);
   ASSERT_TRUE(d.configure().ok);
   ASSERT_TRUE(d.activate().ok);
+  const auto backbone = mock_static_curve(c);
   for (double kpa : {20.0, 50.0, 80.0}) {
     deformation_after(d, kpa, 5.0);
     const MockSideTruth s = d.truth().left;
     ASSERT_TRUE(s.touching);
     const double h = 1e-4, x = s.deformation_mm;
-    const double slope = (mock_static_force_n(c, x + h) - mock_static_force_n(c, x - h)) / (2 * h);
+    const double slope = (backbone(x + h) - backbone(x - h)) / (2 * h);
     EXPECT_NEAR(s.stiffness_n_per_mm, slope, 1e-5) << kpa;
   }
 }

@@ -18,6 +18,11 @@ struct GreyRegion {
   cv::Size frame;
 };
 
+/// Bilinear interpolation between columns c, c + 1 of rows r0, r1 of 8-bit grey pixels.
+inline double bilinear(const uchar* r0, const uchar* r1, int c, double fx, double fy) {
+  return (1 - fy) * ((1 - fx) * r0[c] + fx * r0[c + 1]) + fy * ((1 - fx) * r1[c] + fx * r1[c + 1]);
+}
+
 /// Bilinear grey sample at frame coordinates (frame borders clamped). The caller makes sure the
 /// pixels read lie in the region (refine_in_region); the arithmetic is the same as on the whole
 /// frame, so are the values.
@@ -25,11 +30,8 @@ inline double grey_at(const GreyRegion& g, double x, double y) {
   x = std::clamp(x, 0.0, g.frame.width - 1.001);
   y = std::clamp(y, 0.0, g.frame.height - 1.001);
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-  const double fx = x - x0, fy = y - y0;
-  const uchar* r0 = g.pixels.ptr<uchar>(y0 - g.origin.y);
-  const uchar* r1 = g.pixels.ptr<uchar>(y0 + 1 - g.origin.y);
-  const int c = x0 - g.origin.x;
-  return (1 - fy) * ((1 - fx) * r0[c] + fx * r0[c + 1]) + fy * ((1 - fx) * r1[c] + fx * r1[c + 1]);
+  return bilinear(g.pixels.ptr<uchar>(y0 - g.origin.y), g.pixels.ptr<uchar>(y0 + 1 - g.origin.y),
+                  x0 - g.origin.x, x - x0, y - y0);
 }
 
 /// Bilinear BGR sample (image borders clamped); of a grey image, its grey level in every
@@ -40,10 +42,7 @@ inline cv::Vec3d colour_at(const cv::Mat& c, double x, double y) {
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const double fx = x - x0, fy = y - y0;
   if (c.channels() == 1) {
-    const uchar* r0 = c.ptr<uchar>(y0);
-    const uchar* r1 = c.ptr<uchar>(y0 + 1);
-    const double v = (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
-                     fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+    const double v = bilinear(c.ptr<uchar>(y0), c.ptr<uchar>(y0 + 1), x0, fx, fy);
     return {v, v, v};
   }
   const cv::Vec3b* r0 = c.ptr<cv::Vec3b>(y0);

@@ -19,8 +19,8 @@ mock::ObjectLaw law_of(const MockConfig& config) {
 
 }  // namespace
 
-double mock_static_force_n(const MockConfig& config, double deformation_mm) {
-  return law_of(config).force_n(deformation_mm);
+std::function<double(double)> mock_static_curve(const MockConfig& config) {
+  return [law = law_of(config)](double deformation_mm) { return law.force_n(deformation_mm); };
 }
 
 StiffnessTemplate simulated_compression_test(const MockConfig& config,

@@ -10,10 +10,6 @@ ObjectLaw ObjectLaw::tube(MockObject which, double smooth_mm) {
   law.kind_ = which;
   const auto& d = tube_table_deformation_mm();
   const auto& f = tube_table_force_n(which);
-  if (smooth_mm > 0.0) {
-    law.curve_ = TubeCurve::smoothed(d, f, smooth_mm);
-    return law;
-  }
   law.d_.push_back(0.0);
   law.f_.push_back(0.0);
   double running_max = 0.0;
@@ -22,6 +18,7 @@ ObjectLaw ObjectLaw::tube(MockObject which, double smooth_mm) {
     law.d_.push_back(d[i]);
     law.f_.push_back(running_max);
   }
+  if (smooth_mm > 0.0) law.curve_ = TubeCurve::smoothed(law.d_, law.f_, smooth_mm);
   return law;
 }
 

@@ -23,12 +23,13 @@ struct ObjectDynamics {
   double hysteresis = 0.0;   ///< eta: unloading force share lost at zero deformation
 };
 
-/// A tube's static curve, smooth: the compression table (deformations d, forces f; (0, 0) is
-/// prepended) smoothed at each table deformation by a tricube-weighted local quadratic over
-/// 2 * half_window_mm (shifted, not shrunk, near 0; the table continued by its tail line beyond its
-/// end), then a monotone cubic Hermite (Fritsch-Carlson) through those values and slopes: C1,
-/// non-decreasing, 0 at 0. Beyond the table: linear, continuing the last knot's slope (the
-/// table's last 1 mm slope, unless the monotone limit lowered it).
+/// A tube's static curve, smooth: the compression table (deformations d, forces f, from (0, 0)
+/// and non-decreasing, as ObjectLaw::tube builds it) smoothed at each table deformation by a
+/// tricube-weighted local quadratic over 2 * half_window_mm (shifted, not shrunk, near 0; the table
+/// continued by its tail line beyond its end), then a monotone cubic Hermite (Fritsch-Carlson)
+/// through those values and slopes: C1, non-decreasing, 0 at 0. Beyond the table: linear,
+/// continuing the last knot's slope (the table's last 1 mm slope, unless the monotone limit lowered
+/// it).
 class TubeCurve {
  public:
   TubeCurve() = default;

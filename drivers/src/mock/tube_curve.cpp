@@ -39,27 +39,23 @@ std::pair<double, double> local_quadratic(const std::vector<double>& x,
 TubeCurve TubeCurve::smoothed(const std::vector<double>& d, const std::vector<double>& f,
                               double half_window_mm) {
   const size_t n = d.size();
-  if (n < 11 || f.size() != n || !(half_window_mm > 0.0)) {
-    throw std::invalid_argument("a tube curve needs at least 11 table points and a window > 0");
+  if (n < 12 || f.size() != n || !(half_window_mm > 0.0)) {
+    throw std::invalid_argument("a tube curve needs at least 12 points and a window > 0");
   }
   TubeCurve c;
-  // The points smoothed: (0, 0), the table with a running maximum (the thin tube's 6.0 mm reading
-  // dips by 25 mN), and the tail's line for one window beyond its end so that the last knots are
-  // fitted on both sides and meet the tail.
-  std::vector<double> x{0.0}, y{0.0};
-  x.insert(x.end(), d.begin(), d.end());
-  for (double v : f) y.push_back(std::max(y.back(), v));
   // The tail beyond the table: linear with the slope of its last 1 mm (10 intervals), as before.
-  c.tail_slope_ = (y[n] - y[n - 10]) / (d[n - 1] - d[n - 11]);
+  c.tail_slope_ = (f[n - 1] - f[n - 11]) / (d[n - 1] - d[n - 11]);
+  // The points smoothed: the table, and the tail's line for one window beyond its end so that
+  // the last knots are fitted on both sides and meet the tail.
+  std::vector<double> x = d, y = f;
   const double step = d[n - 1] - d[n - 2];
   for (double t = step; t <= half_window_mm + 1e-9; t += step) {
     x.push_back(d[n - 1] + t);
-    y.push_back(y[n] + c.tail_slope_ * t);
+    y.push_back(f[n - 1] + c.tail_slope_ * t);
   }
-  // Knots: 0 and the table's deformations. The window spans 2 * half_window_mm; near 0 it is
-  // shifted to [0, 2 * half_window_mm] rather than shrunk.
-  c.x_.push_back(0.0);
-  c.x_.insert(c.x_.end(), d.begin(), d.end());
+  // Knots: the table's deformations. The window spans 2 * half_window_mm; near 0 it is shifted
+  // to [0, 2 * half_window_mm] rather than shrunk.
+  c.x_ = d;
   for (double x0 : c.x_) {
     const double lo = std::max(0.0, x0 - half_window_mm);
     const auto [value, slope] = local_quadratic(x, y, x0, lo, lo + 2.0 * half_window_mm);

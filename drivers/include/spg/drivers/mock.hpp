@@ -22,6 +22,7 @@
 //   only by Driver::sleep_for_s (and rig travel), exactly by the requested amount, while the real
 //   sleep lasts seconds / time_scale: deterministic and immune to a loaded machine (the tests).
 //   The dynamics are the same code in both modes.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -147,9 +148,10 @@ struct CompressionTestPlan {
 StiffnessTemplate simulated_compression_test(const MockConfig& config,
                                              const CompressionTestPlan& plan = {});
 
-/// The static force of the config's object at a deformation (mm): the backbone B its truth
-/// follows, relaxed and freshly loaded (no creep, no hysteresis); 0 without an object.
-double mock_static_force_n(const MockConfig& config, double deformation_mm);
+/// The static force (N) of the config's object as a function of its deformation (mm), built once:
+/// the backbone B its truth follows, relaxed and freshly loaded (no creep, no hysteresis); 0
+/// without an object.
+std::function<double(double)> mock_static_curve(const MockConfig& config);
 
 /// The mock's four tubes (thin, slim, medium, thick), each measured by
 /// simulated_compression_test() with the config's creep, hysteresis and load cell (the config's
