@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 
 #include "spg/core/planner.hpp"
 #include "spg/procedures/grasp_loop.hpp"
@@ -46,16 +47,16 @@ struct Live {
 double mean2(double a, double b) { return 0.5 * (a + b); }
 
 StiffnessProfile sweep_and_sense(drivers::MockDriver& d, const vision::StereoPipeline& pipeline,
-                                 std::map<double, drivers::MockTruth>* truth) {
+                                 std::map<double, drivers::MockTruth>* truth,
+                                 const procedures::SweepPlan& plan = {}) {
   procedures::ActuationOwner owner(d);
   const procedures::SweepResult sweep =
       owner.perform("accuracy sweep", "op-acc", {}, [&](procedures::Motion& m) {
-        return procedures::run_sweep(m, pipeline, procedures::SweepPlan{},
-                                     [&](const procedures::SweepProgress& p) {
-                                       if (truth && p.phase == "capture") {
-                                         (*truth)[p.pressure_kpa] = d.truth();
-                                       }
-                                     });
+        return procedures::run_sweep(m, pipeline, plan, [&](const procedures::SweepProgress& p) {
+          if (truth && p.phase == "capture") {
+            (*truth)[p.pressure_kpa] = d.truth();
+          }
+        });
       });
   const GripperModel model{default_srt_m3064_model(), default_srt_m3064_model()};
   return sense_stiffness(sweep.input, model);
@@ -63,12 +64,21 @@ StiffnessProfile sweep_and_sense(drivers::MockDriver& d, const vision::StereoPip
 
 }  // namespace
 
-SweepRun sense_once(const Tube& tube, unsigned seed) {
+SweepRun sense_once(const Tube& tube, unsigned seed, double pressure_jitter_kpa) {
   Live live(mock_config(tube, seed));
   const vision::StereoPipeline pipeline(*live.driver.calibration());
+  procedures::SweepPlan plan;
+  if (pressure_jitter_kpa > 0.0) {
+    // Every step but the rest moved by a uniform draw, kept within the calibrated 10..100 kPa.
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> shift(-pressure_jitter_kpa, pressure_jitter_kpa);
+    for (std::size_t i = 1; i < plan.pressures_kpa.size(); ++i) {
+      plan.pressures_kpa[i] = std::clamp(plan.pressures_kpa[i] + shift(rng), 10.0, 100.0);
+    }
+  }
   std::map<double, drivers::MockTruth> truth;
   SweepRun run;
-  run.profile = sweep_and_sense(live.driver, pipeline, &truth);
+  run.profile = sweep_and_sense(live.driver, pipeline, &truth, plan);
   run.gap_mm = run.profile.gap_mm;
   run.gap_true_mm = tube.gap_mm;
   for (const ProfileStep& s : run.profile.steps) {

@@ -46,8 +46,10 @@ struct SweepRun {
   double gap_mm = 0.0, gap_true_mm = 0.0;  ///< mean of the sides
 };
 
-/// One seeded sweep of a tube and its sensing with the default model.
-SweepRun sense_once(const Tube& tube, unsigned seed);
+/// One seeded sweep of a tube and its sensing with the default model. With a jitter, each step's
+/// pressure (not the rest's) moves by a seeded uniform draw within +- that many kPa, so that the
+/// steps of many sweeps meet the fingers at many (deflection, pressure) points, not the same ten.
+SweepRun sense_once(const Tube& tube, unsigned seed, double pressure_jitter_kpa = 0.0);
 
 /// A closed-loop grasp after a sweep: target and the truth it reached.
 struct GraspRun {
