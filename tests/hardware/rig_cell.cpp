@@ -59,7 +59,7 @@ double json_field(const std::string& json, const std::string& key) {
 }
 
 RigCell::RigCell(const std::string& name, const std::vector<std::string>& reg_args,
-                 const std::vector<std::string>& rig_args)
+                 const std::vector<std::string>& rig_args, const std::string& driver_keys)
     : dir_("spg-rig-" + name) {
   const fs::path d = dir_.path();
   write_file(d / "reg_control.json", "{}");
@@ -80,7 +80,7 @@ RigCell::RigCell(const std::string& name, const std::vector<std::string>& reg_ar
 
   std::string yaml = SimCell::config(d, std::stoi(reg_port), "");
   const std::string anchor = "  kind: hardware\n";
-  yaml.insert(yaml.find(anchor) + anchor.size(), rig_keys(rig_port));
+  yaml.insert(yaml.find(anchor) + anchor.size(), rig_keys(rig_port) + driver_keys);
   write_file(d / "spgd.yaml", yaml);
   spgd_ = std::make_unique<Process>(
       std::vector<std::string>{SPG_TEST_SPGD, "--config", (d / "spgd.yaml").string(),

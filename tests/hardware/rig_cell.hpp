@@ -23,9 +23,10 @@ struct RigState {
 
 class RigCell {
  public:
-  /// `reg_args` / `rig_args` are appended to the simulators' command lines.
+  /// `reg_args` / `rig_args` are appended to the simulators' command lines, `driver_keys` (YAML
+  /// lines under `driver:`) to spgd's driver section.
   RigCell(const std::string& name, const std::vector<std::string>& reg_args,
-          const std::vector<std::string>& rig_args);
+          const std::vector<std::string>& rig_args, const std::string& driver_keys = "");
   ~RigCell();
 
   /// Writes the rig simulator's control file (JSON), atomically.

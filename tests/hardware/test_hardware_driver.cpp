@@ -188,6 +188,15 @@ TEST(HardwareParams, TheRigKeysBuildAModbusRig) {
   auto drv = make_hardware_driver(p);
   EXPECT_TRUE(drv->capabilities().has_rig);
   EXPECT_DOUBLE_EQ(drv->capabilities().rig_max_deflection_mm, 12.0);
+  EXPECT_EQ(drv->capabilities().rig_side, RigSide::kLeft);  // the default
+  EXPECT_NE(drv->capabilities().description.find("on the left finger"), std::string::npos);
+  p.set("rig_side", "right");
+  drv = make_hardware_driver(p);
+  EXPECT_EQ(drv->capabilities().rig_side, RigSide::kRight);
+  EXPECT_NE(drv->capabilities().description.find("on the right finger"), std::string::npos);
+  p.set("rig_side", "middle");
+  EXPECT_THROW(make_hardware_driver(p), InvalidArgument);
+  p.set("rig_side", "left");
   p.set("rig_force_register", "");
   EXPECT_THROW(make_hardware_driver(p), InvalidArgument);
 }

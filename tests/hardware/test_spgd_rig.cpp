@@ -122,6 +122,38 @@ TEST(SpgdRig, FitsTheSpaModelOnTheRigAgreeingWithTheFingerTheSimulatorUsed) {
   EXPECT_EQ(c.get_state().state().kind(), v1::GRIPPER_STATE_KIND_IDLE);
 }
 
+// The rig mounted on the right finger (`rig_side: right`): a rig fit is for that finger and becomes
+// its active model, the left one keeps its own; a rig fit for the left finger is refused before
+// the stage moves.
+TEST(SpgdRig, ARigOnTheRightFingerCalibratesTheRightFinger) {
+  RigCell cell("right", kFastRegulator, {}, "  rig_side: right\n");
+  auto& c = cell.client();
+  EXPECT_NE(c.get_info().driver_description().find("on the right finger"), std::string::npos)
+      << c.get_info().driver_description();
+  const std::string left_before = c.get_model().id();
+
+  v1::FitSPAModelRequest left = rig_fit(2.0, 1.0, 40.0, 40.0, 10.0);
+  left.set_side(v1::FINGER_SIDE_LEFT);
+  try {
+    c.fit_model(left);
+    ADD_FAILURE() << "a rig fit for the left finger was not refused";
+  } catch (const RpcError& e) {
+    EXPECT_EQ(e.code(), grpc::StatusCode::FAILED_PRECONDITION) << e.status_message();
+    EXPECT_EQ(e.reason(), "RIG_SIDE_UNREACHABLE") << e.status_message();
+  }
+  EXPECT_EQ(cell.rig_state().moves, 0);
+
+  v1::FitSPAModelRequest right = rig_fit(2.0, 1.0, 40.0, 40.0, 10.0);
+  right.set_side(v1::FINGER_SIDE_RIGHT);
+  const auto fit = c.fit_model(right);
+  EXPECT_EQ(fit.model().source(), "rig");
+  EXPECT_EQ(fit.model().lines_size(), 1);
+  EXPECT_GT(cell.rig_state().moves, 0);
+  const auto st = c.get_state().state();
+  EXPECT_EQ(st.right_active_model_id(), fit.model().id());
+  EXPECT_EQ(st.left_active_model_id(), left_before);  // the left finger keeps its model
+}
+
 TEST(SpgdRig, ARigDroppedMidFitIsUnavailableStoresNothingAndVents) {
   RigCell cell("drop", kFastRegulator, {});
   auto& c = cell.client();

@@ -40,9 +40,11 @@ Capabilities HardwareDriver::capabilities() const {
   c.has_rig = dev_.rig != nullptr;
   c.rig_max_deflection_mm = c.has_rig ? dev_.rig->max_deflection_mm() : 0.0;
   c.load_cell_resolution_n = c.has_rig ? dev_.load_cell_resolution_n : 0.0;
-  c.description = "hardware: " + regs +
-                  (c.has_camera ? "; " + dev_.camera->describe() : "; no camera") +
-                  (c.has_rig ? "; " + dev_.rig->describe() : "");
+  c.rig_side = dev_.rig_side;
+  const char* rig_finger = dev_.rig_side == RigSide::kLeft ? "left" : "right";
+  c.description =
+      "hardware: " + regs + (c.has_camera ? "; " + dev_.camera->describe() : "; no camera") +
+      (c.has_rig ? "; " + dev_.rig->describe() + " on the " + rig_finger + " finger" : "");
   return c;
 }
 

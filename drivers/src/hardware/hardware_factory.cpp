@@ -18,6 +18,7 @@ std::unique_ptr<Driver> make_hardware_driver(const DriverParams& params) {
   std::vector<std::string> known = modbus_param_keys();
   known.push_back("pressure_channels");
   known.push_back("rig");
+  known.push_back("rig_side");
   own.check_known("hardware", known);
 
   HardwareDevices dev;
@@ -42,6 +43,9 @@ std::unique_ptr<Driver> make_hardware_driver(const DriverParams& params) {
     dev.load_cell_resolution_n = rig.map.load_cell_resolution_n;
     dev.rig = make_modbus_rig(links.get(rig.endpoint), rig.map, rig.endpoint.unit_id);
   }
+  // Where the rig is mounted, not how it is reached: the finger it blocks.
+  dev.rig_side = own.get_choice("rig_side", "left", {"left", "right"}) == "left" ? RigSide::kLeft
+                                                                                 : RigSide::kRight;
   dev.camera = make_camera_device(camera);
   return std::make_unique<HardwareDriver>(std::move(dev));
 }

@@ -35,6 +35,7 @@ struct HardwareDevices {
   std::unique_ptr<RigDevice> rig;                            ///< may be null
   double pressure_resolution_kpa = 0.1;
   double load_cell_resolution_n = 0.001;
+  RigSide rig_side = RigSide::kLeft;  ///< the finger the rig blocks (key `rig_side`)
 };
 
 class HardwareDriver final : public Driver {
