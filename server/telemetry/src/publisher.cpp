@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "convert.hpp"
 #include "convert_ros.hpp"
@@ -116,6 +117,35 @@ std::string validate(const TelemetryConfig& c) {
   }
   if (c.event_history < 1 || c.event_history > 10000) {
     return "telemetry event_history must be in 1..10000";
+  }
+  return {};
+}
+
+/// Registers the one state instance (this gripper's id) with each valid state writer. A
+/// best-effort volatile writer keeps no instance of its own: unregistered, every dds_write made
+/// Cyclone's key-to-instance entry anew, dropped it after the write and queued its memory for
+/// Cyclone's gc thread, a thread wake-up per sample competing with the subscriber for a CPU
+/// (issue 15). Registered, the entry lives as long as the participant. Nothing goes on the wire.
+std::string register_state_instances(const std::string& gripper_id, const DdsEntity& v1,
+                                     const DdsEntity& v2, const DdsEntity& ros_v1,
+                                     const DdsEntity& ros_v2) {
+  spg_dds_GripperState out{};
+  to_dds(StateSample{}, gripper_id, 0, &out);
+  spg_dds_GripperState2 out2{};
+  to_dds(out, LeaseSample{}, &out2);
+  spg_msgs_msg_dds__GripperState_ ros{};
+  to_ros(out, &ros);
+  spg_msgs_msg_dds__GripperState2_ ros2{};
+  to_ros(out2, &ros2);
+  const std::pair<const DdsEntity*, const void*> writers[] = {
+      {&v1, &out}, {&v2, &out2}, {&ros_v1, &ros}, {&ros_v2, &ros2}};
+  for (const auto& [writer, sample] : writers) {
+    dds_instance_handle_t handle = 0;
+    const dds_return_t rc =
+        writer->valid() ? dds_register_instance(writer->get(), &handle, sample) : DDS_RETCODE_OK;
+    if (rc < 0) {
+      return dds_error("state instance registration", rc);
+    }
   }
   return {};
 }
@@ -261,6 +291,13 @@ std::unique_ptr<Publisher> Publisher::create(const TelemetryConfig& config,
          !make_writer(pp, &spg_msgs_msg_dds__StiffnessProfile__desc, kRosProfileTopic,
                       durable_qos(1), &impl->ros_profile_topic, &impl->ros_profile_writer, &err))) {
       return nullptr;
+    }
+    // Not fatal: without it each state write only costs more (see the function).
+    const std::string reg_error =
+        register_state_instances(config.gripper_id, impl->state_writer, impl->state_v2_writer,
+                                 impl->ros_state_writer, impl->ros_state_v2_writer);
+    if (!reg_error.empty()) {
+      impl->last_error = reg_error;
     }
     // Samples started within a second of each other are a tie, decided by writer GUID.
     const auto margin = static_cast<uint64_t>(config.state_rate_hz) + 1;
