@@ -4,9 +4,11 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "format.hpp"
@@ -19,12 +21,28 @@ namespace {
 
 using spg::dds::DdsEntity;
 constexpr int kMaxTake = 64;
+using Clock = std::chrono::steady_clock;
 
+/// What the readers' listeners share with the main thread.
+struct Shared {
+  const Options* options = nullptr;
+  dds_entity_t wake = 0;  ///< guard condition: lines to print, or --count reached
+  std::atomic<uint64_t> total{0};
+  std::atomic<Clock::rep> last_sample{0};  ///< Clock ticks of the latest kept sample
+};
+
+/// One topic. Its samples are taken by a data-available listener, on the Cyclone receive thread
+/// that stored them (issue 15: one thread wake-up fewer per sample than a waitset's thread; what
+/// ddsperf's default listener mode does): the latency is read at that take, and any line is
+/// formatted there; the main thread prints the lines.
 struct Stream {
   std::string name;
-  DdsEntity topic, reader, condition;
+  Shared* shared = nullptr;
+  std::mutex mutex;  // stats and lines: the listener writes them, the main thread reads them
   StreamStats stats;
-  explicit Stream(std::string n) : name(n), stats(std::move(n)) {}
+  std::vector<std::string> lines;
+  DdsEntity topic, reader;  // declared last: the reader, and with it its listener, goes first
+  Stream(std::string n, Shared* sh) : name(n), shared(sh), stats(std::move(n)) {}
 };
 
 /// Turns SIGINT/SIGTERM into a waitset trigger (a signal handler may not call DDS).
@@ -62,51 +80,16 @@ class SignalTrigger {
   std::thread thread_;
 };
 
-bool make_reader(dds_entity_t pp, Stream* s, std::string* error) {
-  // "state": the v2 topic, the same samples as spg_gripper_state with the lease.
-  const dds_topic_descriptor_t* desc = &spg_dds_GripperState2_desc;
-  const char* name = spg::dds::kStateV2Topic;
-  if (s->name == "event") {
-    desc = &spg_dds_OperationEvent_desc;
-    name = spg::dds::kEventTopic;
-  } else if (s->name == "profile") {
-    desc = &spg_dds_StiffnessProfile_desc;
-    name = spg::dds::kProfileTopic;
-  }
-  // A deep state reader cache, so that any gap --stats counts is the wire's, not this process's.
-  const spg::dds::DdsQos qos = s->name == "state"   ? spg::dds::state_qos(1024)
-                               : s->name == "event" ? spg::dds::durable_qos(1000)
-                                                    : spg::dds::durable_qos(16);
-  const dds_entity_t t = dds_create_topic(pp, desc, name, qos.get(), nullptr);
-  if (t < 0) {
-    *error = spg::dds::dds_error("DDS topic", t);
-    return false;
-  }
-  s->topic = DdsEntity(t);
-  const dds_entity_t r = dds_create_reader(pp, t, qos.get(), nullptr);
-  if (r < 0) {
-    *error = spg::dds::dds_error("DDS reader", r);
-    return false;
-  }
-  s->reader = DdsEntity(r);
-  const dds_entity_t c = dds_create_readcondition(r, DDS_ANY_STATE);
-  if (c < 0) {
-    *error = spg::dds::dds_error("DDS read condition", c);
-    return false;
-  }
-  s->condition = DdsEntity(c);
-  return true;
-}
-
-/// Takes what is there; returns the number of samples that passed the filter.
-uint64_t drain(Stream* s, const Options& o) {
+/// Takes what is there (at most kMaxTake) into s->stats and s->lines, with s->mutex held;
+/// returns the number of samples taken.
+int drain_locked(Stream* s) {
+  const Options& o = *s->shared->options;
   void* samples[kMaxTake] = {nullptr};
   dds_sample_info_t infos[kMaxTake];
   const dds_return_t n = dds_take(s->reader.get(), samples, infos, kMaxTake, kMaxTake);
   if (n <= 0) {
     return 0;
   }
-  uint64_t kept = 0;
   for (int i = 0; i < n; ++i) {
     if (!infos[i].valid_data) {
       continue;
@@ -143,21 +126,89 @@ uint64_t drain(Stream* s, const Options& o) {
     if (!o.gripper_id.empty() && o.gripper_id != gid) {
       continue;
     }
-    ++kept;
+    if (o.count > 0 && s->shared->total.load() >= o.count) {
+      break;  // --count N: exactly N samples are counted and printed
+    }
+    // Before the count moves: a main thread that sees the count also sees this time.
+    s->shared->last_sample.store(Clock::now().time_since_epoch().count());
+    s->shared->total.fetch_add(1);
     s->stats.add(gid, seq, lat);
     if (!line.empty()) {
+      s->lines.push_back(std::move(line));
+    }
+  }
+  dds_return_loan(s->reader.get(), samples, n);
+  return n;
+}
+
+/// The readers' data-available listener (a Cyclone receive thread).
+void on_data_available(dds_entity_t /*reader*/, void* arg) {
+  auto* s = static_cast<Stream*>(arg);
+  const Options& o = *s->shared->options;
+  bool wake = false;
+  {
+    const std::lock_guard<std::mutex> lock(s->mutex);
+    while (drain_locked(s) == kMaxTake) {
+    }
+    wake = !s->lines.empty();
+  }
+  if (wake || (o.count > 0 && s->shared->total.load() >= o.count)) {
+    dds_set_guardcondition(s->shared->wake, true);
+  }
+}
+
+bool make_reader(dds_entity_t pp, Stream* s, std::string* error) {
+  // "state": the v2 topic, the same samples as spg_gripper_state with the lease.
+  const dds_topic_descriptor_t* desc = &spg_dds_GripperState2_desc;
+  const char* name = spg::dds::kStateV2Topic;
+  if (s->name == "event") {
+    desc = &spg_dds_OperationEvent_desc;
+    name = spg::dds::kEventTopic;
+  } else if (s->name == "profile") {
+    desc = &spg_dds_StiffnessProfile_desc;
+    name = spg::dds::kProfileTopic;
+  }
+  // A deep state reader cache, so that any gap --stats counts is the wire's, not this process's.
+  const spg::dds::DdsQos qos = s->name == "state"   ? spg::dds::state_qos(1024)
+                               : s->name == "event" ? spg::dds::durable_qos(1000)
+                                                    : spg::dds::durable_qos(16);
+  const dds_entity_t t = dds_create_topic(pp, desc, name, qos.get(), nullptr);
+  if (t < 0) {
+    *error = spg::dds::dds_error("DDS topic", t);
+    return false;
+  }
+  s->topic = DdsEntity(t);
+  dds_listener_t* listener = dds_create_listener(s);
+  dds_lset_data_available(listener, on_data_available);
+  const dds_entity_t r = dds_create_reader(pp, t, qos.get(), listener);
+  dds_delete_listener(listener);  // the reader keeps a copy
+  if (r < 0) {
+    *error = spg::dds::dds_error("DDS reader", r);
+    return false;
+  }
+  s->reader = DdsEntity(r);
+  return true;
+}
+
+/// Prints the lines the listeners formatted (on this thread: a slow stdout never holds up a
+/// Cyclone receive thread).
+void print_lines(const std::vector<std::unique_ptr<Stream>>& streams) {
+  for (const auto& s : streams) {
+    std::vector<std::string> lines;
+    {
+      const std::lock_guard<std::mutex> lock(s->mutex);
+      lines.swap(s->lines);
+    }
+    for (const std::string& line : lines) {
       std::fputs(line.c_str(), stdout);
       std::fputc('\n', stdout);
     }
   }
-  dds_return_loan(s->reader.get(), samples, n);
-  return kept;
 }
 
 }  // namespace
 
 int run_subscriber(const Options& o) {
-  using Clock = std::chrono::steady_clock;
   if (!o.quiet) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as soon as it came, also into a pipe
   }
@@ -168,9 +219,19 @@ int run_subscriber(const Options& o) {
     std::fprintf(stderr, "spg-telemetry: %s\n", error.c_str());
     return 2;
   }
+  // Before the readers: their listeners set it, so it must outlive them.
+  const DdsEntity wake(dds_create_guardcondition(dds.participant.get()));
+  if (!wake.valid()) {
+    std::fprintf(stderr, "spg-telemetry: %s\n",
+                 spg::dds::dds_error("DDS guard condition", wake.get()).c_str());
+    return 2;
+  }
+  Shared shared;
+  shared.options = &o;
+  shared.wake = wake.get();
   std::vector<std::unique_ptr<Stream>> streams;
   for (const std::string& t : o.topics) {
-    streams.push_back(std::make_unique<Stream>(t));
+    streams.push_back(std::make_unique<Stream>(t, &shared));
     if (!make_reader(dds.participant.get(), streams.back().get(), &error)) {
       std::fprintf(stderr, "spg-telemetry: %s\n", error.c_str());
       return 2;
@@ -182,55 +243,59 @@ int run_subscriber(const Options& o) {
                  spg::dds::dds_error("DDS waitset", waitset.get()).c_str());
     return 2;
   }
-  for (auto& s : streams) {
-    dds_waitset_attach(waitset.get(), s->condition.get(), 0);
-  }
+  dds_waitset_attach(waitset.get(), wake.get(), 0);
   dds_waitset_attach(waitset.get(), waitset.get(), static_cast<dds_attach_t>(waitset.get()));
   SignalTrigger trigger(waitset.get());
 
   const auto start = Clock::now();
-  auto last_sample = start;
-  uint64_t total = 0;
   bool interrupted = false;
+  dds_return_t failed = 0;
   while (true) {
     const auto now = Clock::now();
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) {
       break;
     }
-    if (o.idle_s > 0 && total > 0 && now - last_sample >= std::chrono::duration<double>(o.idle_s)) {
+    const Clock::time_point last{Clock::duration(shared.last_sample.load())};
+    if (o.idle_s > 0 && shared.total.load() > 0 &&
+        now - last >= std::chrono::duration<double>(o.idle_s)) {
       break;
     }
     dds_attach_t xs[8];
     const dds_return_t rc = dds_waitset_wait(waitset.get(), xs, 8, DDS_MSECS(100));
     if (rc < 0) {
-      std::fprintf(stderr, "spg-telemetry: %s\n", spg::dds::dds_error("DDS wait", rc).c_str());
-      return 2;
+      failed = rc;
+      break;
     }
     bool triggered = false;
     for (dds_return_t i = 0; i < rc; ++i) {
       triggered = triggered || xs[i] == static_cast<dds_attach_t>(waitset.get());
     }
-    for (auto& s : streams) {
-      const uint64_t got = drain(s.get(), o);
-      if (got > 0) {
-        total += got;
-        last_sample = Clock::now();
-      }
-    }
+    bool woken = false;
+    dds_take_guardcondition(wake.get(), &woken);
+    print_lines(streams);
     if (triggered) {
       interrupted = true;
       break;
     }
-    if (o.count > 0 && total >= o.count) {
+    if (o.count > 0 && shared.total.load() >= o.count) {
       break;
     }
   }
+  for (auto& s : streams) {
+    s->reader.reset();  // waits for a listener still running; none runs after this
+  }
+  if (failed < 0) {
+    std::fprintf(stderr, "spg-telemetry: %s\n", spg::dds::dds_error("DDS wait", failed).c_str());
+    return 2;
+  }
+  print_lines(streams);
   if (o.stats) {
     for (auto& s : streams) {
       std::puts(s->stats.summary(o.json).c_str());
     }
   }
   std::fflush(stdout);
+  const uint64_t total = shared.total.load();
   if (o.count > 0 && total < o.count && !interrupted) {
     std::fprintf(stderr, "spg-telemetry: received %llu of %llu samples\n",
                  static_cast<unsigned long long>(total), static_cast<unsigned long long>(o.count));

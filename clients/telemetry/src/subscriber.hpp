@@ -1,5 +1,6 @@
 #pragma once
-// The subscriber loop of spg-telemetry: readers on the chosen topics, one waitset, a bounded run.
+// The subscriber of spg-telemetry: readers on the chosen topics whose listeners take the samples
+// on Cyclone's receive thread; the main thread prints, waits (a waitset) and ends a bounded run.
 #include <cstdint>
 #include <string>
 #include <vector>
