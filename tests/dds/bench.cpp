@@ -110,7 +110,7 @@ int main(int argc, char** argv) try {
   Checker c;
 
   // 1. ddsperf ping-pong at 1 kHz, both waiting (bounded) for each other first; triggered by
-  //    a listener (ddsperf's default) and by a waitset (what spg-telemetry uses).
+  //    a listener (ddsperf's default, what spg-telemetry uses) and by a waitset.
   PingFigures dp[2];
   const char* modes[2] = {"listener", "waitset"};
   for (int m = 0; m < 2; ++m) {
