@@ -80,13 +80,14 @@ class SignalTrigger {
   std::thread thread_;
 };
 
-/// Takes what is there (at most kMaxTake) into s->stats and s->lines, with s->mutex held;
-/// returns the number of samples taken.
-int drain_locked(Stream* s) {
+/// Takes what `reader` has (at most kMaxTake) into s->stats and s->lines, with s->mutex held;
+/// returns the number of samples taken. The listener's own reader handle, not s->reader: the
+/// main thread sets that only once dds_create_reader returned, when a listener may already run.
+int drain_locked(Stream* s, dds_entity_t reader) {
   const Options& o = *s->shared->options;
   void* samples[kMaxTake] = {nullptr};
   dds_sample_info_t infos[kMaxTake];
-  const dds_return_t n = dds_take(s->reader.get(), samples, infos, kMaxTake, kMaxTake);
+  const dds_return_t n = dds_take(reader, samples, infos, kMaxTake, kMaxTake);
   if (n <= 0) {
     return 0;
   }
@@ -137,22 +138,23 @@ int drain_locked(Stream* s) {
       s->lines.push_back(std::move(line));
     }
   }
-  dds_return_loan(s->reader.get(), samples, n);
+  dds_return_loan(reader, samples, n);
   return n;
 }
 
 /// The readers' data-available listener (a Cyclone receive thread).
-void on_data_available(dds_entity_t /*reader*/, void* arg) {
+void on_data_available(dds_entity_t reader, void* arg) {
   auto* s = static_cast<Stream*>(arg);
-  const Options& o = *s->shared->options;
   bool wake = false;
   {
+    // Locked before shared->wake is read: set after DDS started its threads (run_subscriber).
     const std::lock_guard<std::mutex> lock(s->mutex);
-    while (drain_locked(s) == kMaxTake) {
+    while (drain_locked(s, reader) == kMaxTake) {
     }
-    wake = !s->lines.empty();
+    const uint64_t count = s->shared->options->count;
+    wake = !s->lines.empty() || (count > 0 && s->shared->total.load() >= count);
   }
-  if (wake || (o.count > 0 && s->shared->total.load() >= o.count)) {
+  if (wake) {
     dds_set_guardcondition(s->shared->wake, true);
   }
 }
@@ -178,6 +180,7 @@ bool make_reader(dds_entity_t pp, Stream* s, std::string* error) {
     return false;
   }
   s->topic = DdsEntity(t);
+  { const std::lock_guard<std::mutex> publish(s->mutex); }  // shared->wake, for the listener
   dds_listener_t* listener = dds_create_listener(s);
   dds_lset_data_available(listener, on_data_available);
   const dds_entity_t r = dds_create_reader(pp, t, qos.get(), listener);
@@ -213,26 +216,32 @@ int run_subscriber(const Options& o) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line as soon as it came, also into a pipe
   }
   SignalTrigger::block_signals();  // before DDS starts its threads, so they inherit the mask
+  // Made before DDS starts its threads: what the listeners read of them was written before
+  // those threads were created (an order ThreadSanitizer sees, not only Cyclone's own hand-over
+  // of the listener argument, libddsc not being instrumented); what is set later is read under
+  // the stream's mutex (see make_reader).
+  Shared shared;
+  shared.options = &o;
+  std::vector<std::unique_ptr<Stream>> streams;
+  for (const std::string& t : o.topics) {
+    streams.push_back(std::make_unique<Stream>(t, &shared));
+  }
   std::string error;
   spg::dds::DdsParticipant dds;
   if (!spg::dds::open_participant(o.domain_id, o.config_path, o.security, &dds, &error)) {
     std::fprintf(stderr, "spg-telemetry: %s\n", error.c_str());
     return 2;
   }
-  // Before the readers: their listeners set it, so it must outlive them.
+  // Before the readers: their listeners set it.
   const DdsEntity wake(dds_create_guardcondition(dds.participant.get()));
   if (!wake.valid()) {
     std::fprintf(stderr, "spg-telemetry: %s\n",
                  spg::dds::dds_error("DDS guard condition", wake.get()).c_str());
     return 2;
   }
-  Shared shared;
-  shared.options = &o;
   shared.wake = wake.get();
-  std::vector<std::unique_ptr<Stream>> streams;
-  for (const std::string& t : o.topics) {
-    streams.push_back(std::make_unique<Stream>(t, &shared));
-    if (!make_reader(dds.participant.get(), streams.back().get(), &error)) {
+  for (auto& s : streams) {
+    if (!make_reader(dds.participant.get(), s.get(), &error)) {
       std::fprintf(stderr, "spg-telemetry: %s\n", error.c_str());
       return 2;
     }
@@ -291,6 +300,7 @@ int run_subscriber(const Options& o) {
   print_lines(streams);
   if (o.stats) {
     for (auto& s : streams) {
+      const std::lock_guard<std::mutex> lock(s->mutex);
       std::puts(s->stats.summary(o.json).c_str());
     }
   }
