@@ -96,6 +96,14 @@ Landing grasp_twice(const drivers::MockConfig& sensed_on,
   return out;
 }
 
+drivers::MockConfig mock(drivers::MockObject object, unsigned seed) {
+  drivers::MockConfig c;
+  c.time_scale = 100.0;
+  c.seed = seed;
+  c.object = object;
+  return c;
+}
+
 }  // namespace
 
 TEST(OnlineEstimate, ASecondGraspPlansOnTheRevisionAndLandsAsWell) {
@@ -103,11 +111,8 @@ TEST(OnlineEstimate, ASecondGraspPlansOnTheRevisionAndLandsAsWell) {
   std::vector<double> t1, t2, m1, m2;
   for (unsigned seed = 31; seed < 37; ++seed) {
     for (double share : {0.3, 0.7}) {
-      drivers::MockConfig c;
-      c.time_scale = 100.0;
-      c.seed = seed;
-      c.object = drivers::MockObject::kMedium;
-      const Landing l = grasp_twice(c, std::nullopt, share, true, 0.02);
+      const Landing l =
+          grasp_twice(mock(drivers::MockObject::kMedium, seed), std::nullopt, share, true, 0.02);
       // The revision's plan: its first measurement within 10 mN of the target (observed at most
       // 3.4 mN, the sensed profile's at most 4.2 mN), before any correction.
       EXPECT_LE(l.second_model, 0.01) << seed << " " << share;
@@ -146,10 +151,7 @@ TEST(OnlineEstimate, AfterTheObjectChangedASecondGraspLandsCloser) {
     for (double changed_to : {0.4, 0.65}) {
       for (unsigned seed = 31; seed < 34; ++seed) {
         for (double share : {0.3, 0.7}) {
-          drivers::MockConfig sensed;
-          sensed.time_scale = 100.0;
-          sensed.seed = seed;
-          sensed.object = drivers::MockObject::kSpring;
+          drivers::MockConfig sensed = mock(drivers::MockObject::kSpring, seed);
           sensed.spring_stiffness_n_per_mm = 0.5;
           drivers::MockConfig grasped = sensed;
           grasped.seed = seed + 100;
