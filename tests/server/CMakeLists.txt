@@ -7,6 +7,12 @@ target_link_libraries(test_server_units PRIVATE spg_server spg_storage spg_api s
 target_compile_definitions(test_server_units PRIVATE SPG_TEST_DATA="${SPG_TEST_DATA}")
 gtest_discover_tests(test_server_units PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The operation log's write-behind rows (a thread: also run under TSan); the storage alone.
+add_executable(test_storage_oplog test_storage_oplog.cpp)
+target_link_libraries(test_storage_oplog PRIVATE spg_storage GTest::gtest_main spg_warnings
+  SQLite::SQLite3 Threads::Threads)
+gtest_discover_tests(test_storage_oplog PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # The real Daemon (mock driver, temporary SQLite, 127.0.0.1:0) and a real client channel.
 add_executable(test_server_service test_service_errors.cpp test_service_motion.cpp
   test_service_limits.cpp test_service_counts.cpp test_service_malformed.cpp

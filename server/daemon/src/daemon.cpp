@@ -262,6 +262,7 @@ void Daemon::shutdown(std::chrono::milliseconds grace) {
     d.health->shutdown();  // ends the Watch calls, which Shutdown would wait for
     d.server->Shutdown(std::chrono::system_clock::now());
     d.server->Wait();
+    d.storage->flush_operations();  // the dry runs' rows still queued (no call adds more)
     d.controller->vent_now();
     if (d.publisher) d.publisher->stop();
     const auto s = d.driver->deactivate();

@@ -21,7 +21,8 @@ struct Controller::Op {
 /// Logs the operation (SQLite log, spdlog, event sink) around body(op); rethrows failures. The
 /// failure is described once (describe_error) for the log, last_error and the sink, bounded in
 /// size whatever the input was. With record_at_end (an operation that stores nothing, such as a
-/// dry-run plan) its log row is written once at the end instead of opened and closed.
+/// dry-run plan) its log row is recorded once at the end instead of opened and closed, and the
+/// storage writes it behind the call (Storage::record_operation).
 template <typename Body>
 auto Controller::logged(const std::string& name, const CallContext& ctx, bool record_at_end,
                         Body&& body) {

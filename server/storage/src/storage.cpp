@@ -1,10 +1,13 @@
 #include "spg/storage/storage.hpp"
 
+#include <spdlog/spdlog.h>
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
+#include "operation_queue.hpp"
 #include "spg/core/error.hpp"
 #include "spg/wire/convert.hpp"
 #include "spg/wire/convert_camera.hpp"
@@ -183,7 +186,9 @@ std::int64_t now_unix_ms() {
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
-Storage::Storage(const std::string& path) {
+Storage::Storage(const std::string& path, StorageOptions options)
+    : options_(options),
+      queue_(std::make_unique<OperationQueue>(options.operation_queue_capacity)) {
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -220,9 +225,17 @@ Storage::Storage(const std::string& path) {
     db_ = nullptr;
     throw Unavailable("STORAGE_UNAVAILABLE", "cannot use '" + path + "': " + e.what());
   }
+  if (options_.operation_writer) writer_ = std::thread([this] { writer_loop(); });
 }
 
 Storage::~Storage() {
+  queue_->stop();
+  if (writer_.joinable()) writer_.join();
+  try {
+    flush_operations();  // what the writer had not taken yet
+  } catch (const std::exception& e) {
+    spdlog::error("operation log: cannot write the queued rows at close: {}", e.what());
+  }
   for (auto& kv : statements_) sqlite3_finalize(kv.second);
   sqlite3_close(db_);
 }
@@ -590,16 +603,76 @@ std::string Storage::reserve_operation() {
   return "op-" + std::to_string(++last_operation_row_);
 }
 
+namespace {
+const char* const kInsertOperation =
+    "INSERT INTO operations(id, name, start_ms, end_ms, status_code, reason, message, result_id) "
+    "VALUES(?, ?, ?, ?, ?, ?, ?, ?)";
+}  // namespace
+
 void Storage::record_operation(const std::string& id, const std::string& name,
                                std::int64_t start_ms, const std::string& status_code,
                                const std::string& reason, const std::string& message,
                                const std::string& result_id) {
+  QueuedOperation row{parse_id(id, "op-"), name,   start_ms, now_unix_ms(),
+                      status_code,         reason, message,  result_id};
+  const std::optional<QueuedOperation> refused = queue_->push(std::move(row));
+  if (!refused) return;
+  // Full: the queued rows first (order kept), then this one, on the caller's thread.
   std::lock_guard<std::mutex> lock(mutex_);
-  Stmt ins(db_, prepared("INSERT INTO operations(id, name, start_ms, end_ms, status_code, reason, "
-                         "message, result_id) VALUES(?, ?, ?, ?, ?, ?, ?, ?)"));
-  ins.bind(1, parse_id(id, "op-")).bind(2, name).bind(3, start_ms).bind(4, now_unix_ms());
-  ins.bind(5, status_code).bind(6, reason).bind(7, message).bind(8, result_id).run();
+  write_queued_locked();
+  insert_operation_locked(*refused);
 }
+
+void Storage::insert_operation_locked(const QueuedOperation& op) const {
+  Stmt ins(db_, prepared(kInsertOperation));
+  ins.bind(1, op.row).bind(2, op.name).bind(3, op.start_ms).bind(4, op.end_ms);
+  ins.bind(5, op.status_code).bind(6, op.reason).bind(7, op.message).bind(8, op.result_id).run();
+}
+
+void Storage::write_queued_locked() const {
+  const std::vector<QueuedOperation> rows = queue_->take();
+  if (rows.empty()) return;
+  try {
+    Tx tx(db_);
+    for (const auto& op : rows) insert_operation_locked(op);
+    tx.commit();
+    return;
+  } catch (const std::exception& e) {
+    if (rows.size() == 1) {
+      ++write_failures_;
+      spdlog::error("operation log: cannot write op-{} ({}): {}", rows[0].row, rows[0].name,
+                    e.what());
+      return;
+    }
+  }
+  // A row failed the batch (rolled back): each on its own, so that only the failing ones are lost.
+  for (const auto& op : rows) {
+    try {
+      insert_operation_locked(op);
+    } catch (const std::exception& e) {
+      ++write_failures_;
+      spdlog::error("operation log: cannot write op-{} ({}): {}", op.row, op.name, e.what());
+    }
+  }
+}
+
+void Storage::writer_loop() {
+  while (queue_->wait_for_rows(options_.operation_gather)) {
+    try {
+      std::lock_guard<std::mutex> lock(mutex_);
+      write_queued_locked();
+    } catch (const std::exception& e) {  // write_queued_locked reports its rows; this is worse
+      spdlog::error("operation log writer: {}", e.what());
+    }
+  }
+}
+
+void Storage::flush_operations() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  write_queued_locked();
+}
+
+std::uint64_t Storage::operation_write_failures() const noexcept { return write_failures_.load(); }
 
 void Storage::finish_operation(const std::string& id, const std::string& status_code,
                                const std::string& reason, const std::string& message,
@@ -613,6 +686,7 @@ void Storage::finish_operation(const std::string& id, const std::string& status_
 
 Page<OperationRecord> Storage::list_operations(const PageRequest& page) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  write_queued_locked();  // a client sees its own dry runs
   const std::int64_t limit = page_limit(page);
   Stmt all(db_,
            "SELECT id, name, start_ms, end_ms, status_code, reason, message, result_id "
@@ -639,6 +713,7 @@ Page<OperationRecord> Storage::list_operations(const PageRequest& page) const {
 
 int Storage::close_interrupted_operations() {
   std::lock_guard<std::mutex> lock(mutex_);
+  write_queued_locked();
   Stmt up(db_,
           "UPDATE operations SET end_ms=?, status_code='INTERRUPTED', reason='DAEMON_DIED', "
           "message='[DAEMON_DIED] spgd stopped during this operation (killed or power lost); "

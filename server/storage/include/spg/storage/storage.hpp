@@ -8,15 +8,20 @@
 // ids, the latest profile (id and record) and the last operation row are kept in memory by the
 // writers, so state reads and plans never query; each finger's active model record is kept once
 // read (until its finger's active model changes); statements are prepared once and reused.
+// The rows of operations that store nothing (record_operation: dry-run plans) are written behind
+// the call by one writer thread, in batches (docs/daemon.md, "Operation log").
 //
 // Ids are canonical: "model-<n>", "profile-<n>", "op-<n>" with n a decimal without leading zeros;
 // any other spelling is not found. Listings are newest first (templates by label) and paged:
 // page tokens are opaque strings handed back by the previous page.
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -37,6 +42,20 @@ using domain::StoredModel;
 using domain::StoredProfile;
 using domain::StoredTemplate;
 
+class OperationQueue;
+struct QueuedOperation;
+
+/// How the rows of record_operation are written behind the call.
+struct StorageOptions {
+  /// Rows waiting for the writer; when full, record_operation writes them and its own row itself.
+  std::size_t operation_queue_capacity = 4096;
+  /// How long the writer lets rows gather after the first before one transaction writes them all
+  /// (less once half the queue is used).
+  std::chrono::milliseconds operation_gather{20};
+  /// false (tests): no writer thread; the rows wait for a read, flush_operations or a full queue.
+  bool operation_writer = true;
+};
+
 /// Page sizes: 0 asks for the default; more than the maximum is cut to the maximum.
 inline constexpr std::uint32_t kDefaultPageSize = 100;
 inline constexpr std::uint32_t kMaxPageSize = 1000;
@@ -45,7 +64,8 @@ class Storage {
  public:
   /// Opens (creating if needed) the database at path (":memory:" for tests).
   /// Throws spg::Unavailable("STORAGE_UNAVAILABLE") when it cannot be opened or is not ours.
-  explicit Storage(const std::string& path);
+  explicit Storage(const std::string& path, StorageOptions options = {});
+  /// Writes the rows still queued (a clean stop loses no operation row).
   ~Storage();
   Storage(const Storage&) = delete;
   Storage& operator=(const Storage&) = delete;
@@ -103,10 +123,14 @@ class Storage {
 
   // Operation log.
   std::string begin_operation(const std::string& name);
-  /// An operation id, not yet written: record_operation() writes the whole row later, in one
-  /// statement (for an operation that stores nothing, e.g. a dry-run plan; a daemon killed
-  /// before it is recorded leaves no row, and an unused id is a gap in the ids).
+  /// An operation id, not yet written: record_operation() writes the whole row later (for an
+  /// operation that stores nothing, e.g. a dry-run plan; a daemon killed before it is recorded
+  /// leaves no row, and an unused id is a gap in the ids).
   std::string reserve_operation();
+  /// Queues the complete row of a reserved operation for the writer thread and returns; with the
+  /// queue full, writes the queued rows and this one at once (in order; throws as a write does).
+  /// Every read of the log (list_operations, close_interrupted_operations) and flush_operations
+  /// write the queued rows first; a kill -9 loses the rows still queued.
   void record_operation(const std::string& id, const std::string& name, std::int64_t start_ms,
                         const std::string& status_code, const std::string& reason,
                         const std::string& message, const std::string& result_id);
@@ -114,6 +138,11 @@ class Storage {
                         const std::string& reason, const std::string& message,
                         const std::string& result_id);
   Page<OperationRecord> list_operations(const PageRequest& page) const;
+  /// Writes every queued row now (one transaction); rows that cannot be written are logged and
+  /// counted, never thrown.
+  void flush_operations() const;
+  /// Queued rows that could not be written (logged with spdlog; the stored data is unchanged).
+  std::uint64_t operation_write_failures() const noexcept;
   /// Closes every operation left open by a daemon that died (kill -9, power loss) as
   /// "INTERRUPTED". Returns how many. Call once at start, before any new operation.
   int close_interrupted_operations();
@@ -126,6 +155,10 @@ class Storage {
   void set_active_cache_locked(const std::string& id, FingerSide side);
   /// The prepared statement of `sql` (a string literal: its address is the key), reused.
   sqlite3_stmt* prepared(const char* sql) const;
+  /// Writes the queued rows (under mutex_, so that a row taken is written before a reader runs).
+  void write_queued_locked() const;
+  void insert_operation_locked(const QueuedOperation& op) const;
+  void writer_loop();
 
   mutable std::mutex mutex_;
   sqlite3* db_ = nullptr;
@@ -138,6 +171,10 @@ class Storage {
   std::optional<std::string> active_calibration_id_;     ///< cache, written under mutex_
   std::int64_t last_operation_row_ = 0;                  ///< highest row handed out
   mutable std::unordered_map<const char*, sqlite3_stmt*> statements_;
+  const StorageOptions options_;
+  std::unique_ptr<OperationQueue> queue_;                 ///< rows of record_operation
+  mutable std::atomic<std::uint64_t> write_failures_{0};  ///< queued rows not written
+  std::thread writer_;                                    ///< last: started once all else is
 };
 
 /// Milliseconds since the Unix epoch, now.
