@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,9 +26,11 @@ inline std::unique_ptr<drivers::MockDriver> active_stepped_mock(drivers::MockCon
   return driver;
 }
 
-/// ":memory:" storage with the built-in model active and, if asked, the study's templates.
-inline std::unique_ptr<storage::Storage> seeded_storage(bool with_study_templates) {
-  auto storage = std::make_unique<storage::Storage>(":memory:");
+/// Storage (":memory:" unless a path is given) with the built-in model active and, if asked, the
+/// study's templates.
+inline std::unique_ptr<storage::Storage> seeded_storage(bool with_study_templates,
+                                                        const std::string& path = ":memory:") {
+  auto storage = std::make_unique<storage::Storage>(path);
   StoredModel builtin;
   builtin.model = default_srt_m3064_model();
   builtin.name = "builtin";

@@ -1,10 +1,12 @@
 // The domain service on its own: a Controller over the mock driver and an in-memory storage, called
 // with domain commands. No gRPC, no protobuf in sight: what the handlers do is convert only.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -317,4 +319,39 @@ TEST_F(DomainTest, ConcurrentReadsMotionsAndStop) {
   EXPECT_GT(reads, 0);
   EXPECT_EQ(ctl_->state().kind, StateKind::kIdle);
   EXPECT_DOUBLE_EQ(driver_->truth().commanded_kpa, 0.0);
+}
+
+// A dry run's log row is written behind the call (Storage::record_operation): it is in the log
+// for the next read at once, and a clean stop (the controller, then the storage, destroyed)
+// leaves every dry run's row in the file.
+TEST(DomainOplog, DryRunRowsAreReadAtOnceAndSurviveACleanStop) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("spg_domain_oplog_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "spgd.db").string();
+  std::vector<std::string> ids;
+  {
+    drivers::MockConfig c;
+    c.time_scale = 100.0;
+    auto driver = test_setup::active_stepped_mock(c);
+    auto storage = test_setup::seeded_storage(false, path);
+    Controller ctl(Settings{}, *storage, *driver, nullptr);
+    GraspCommand plan;
+    plan.target = PressureTarget{20.0};
+    plan.dry_run = true;
+    for (int i = 0; i < 3; ++i) {
+      ids.push_back(ctl.grasp(plan, {}).operation_id);
+      EXPECT_EQ(ctl.list_operations({1, ""}).items.at(0).id, ids.back());
+    }
+    ids.push_back(ctl.grasp(plan, {}).operation_id);  // not read before the stop
+  }
+  storage::Storage reopened(path);
+  const auto ops = reopened.list_operations({}).items;
+  ASSERT_EQ(ops.size(), ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_EQ(ops[ids.size() - 1 - i].id, ids[i]);
+    EXPECT_EQ(ops[i].name + " " + ops[i].status_code, "Grasp OK");
+  }
+  std::filesystem::remove_all(dir);
 }
