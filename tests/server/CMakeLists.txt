@@ -9,7 +9,7 @@ gtest_discover_tests(test_server_units PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 
 # The operation log's write-behind rows (a thread: also run under TSan); the storage alone.
 add_executable(test_storage_oplog test_storage_oplog.cpp)
-target_link_libraries(test_storage_oplog PRIVATE spg_storage GTest::gtest_main spg_warnings
+target_link_libraries(test_storage_oplog PRIVATE spg_storage spg::test_support GTest::gtest_main spg_warnings
   SQLite::SQLite3 Threads::Threads)
 gtest_discover_tests(test_storage_oplog PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

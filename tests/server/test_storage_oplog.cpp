@@ -3,9 +3,7 @@
 // writer thread cannot store is counted without harming the stored data or the process.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <map>
 #include <mutex>
 #include <string>
@@ -14,22 +12,13 @@
 
 #include "spg/core/error.hpp"
 #include "spg/storage/storage.hpp"
+#include "spg/test/temp_dir.hpp"
 
 namespace spg::storage {
 namespace {
 
-namespace fs = std::filesystem;
-
 class OplogDb : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spg_oplog_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string path() const { return (dir_ / "spgd.db").string(); }
 
   /// Rows of the operations table as another connection sees them (what is committed).
@@ -46,7 +35,7 @@ class OplogDb : public ::testing::Test {
     return n;
   }
 
-  fs::path dir_;
+  spg::test::TempDir dir_{"spg-oplog"};
 };
 
 /// A dry run's row as the controller records it.
