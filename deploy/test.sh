@@ -6,8 +6,8 @@
 #      (default: the number of cores; docs/fuzzing.md);
 #   3. the unit and integration tests again under AddressSanitizer + UBSan (preset asan; any
 #      report, leak included, of any instrumented process fails the stage);
-#   4. the actuation owner, the procedures and the domain driven from several threads without
-#      gRPC under ThreadSanitizer (preset tsan).
+#   4. the actuation owner, the procedures, the domain and the storage's operation-log writer
+#      driven from several threads without gRPC under ThreadSanitizer (preset tsan).
 # SPG_FUZZ_SECONDS=0, SPG_ASAN=0 or SPG_TSAN=0 skip a stage; SPG_PRESET picks stage 1's preset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -57,10 +57,12 @@ if [[ "${SPG_ASAN:-1}" != 0 ]]; then
 fi
 
 if [[ "${SPG_TSAN:-1}" != 0 ]]; then
-  stage "4/4 actuation owner, procedures and domain from several threads under TSan"
+  stage "4/4 actuation owner, procedures, domain and operation-log writer under TSan"
   cmake --preset tsan "${lines_only[@]}"
-  cmake --build --preset tsan -j "$jobs" --target spg_procedures_test spg_domain_test
-  # The tests of tests/procedures and tests/domain (the only targets built here).
-  ctest --preset tsan -j "$jobs" -R "^(Stop|Failure|Motion|DomainTest)\."
+  cmake --build --preset tsan -j "$jobs" --target spg_procedures_test spg_domain_test \
+    test_storage_oplog
+  # The tests of tests/procedures and tests/domain and the storage's write-behind operation log
+  # (the only targets built here).
+  ctest --preset tsan -j "$jobs" -R "^(Stop|Failure|Motion|DomainTest|DomainOplog|OplogDb)\."
 fi
 stage "all stages passed"
