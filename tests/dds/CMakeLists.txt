@@ -16,7 +16,7 @@ target_link_libraries(spg_dds_test_common PUBLIC spg::test_support PRIVATE spg_w
 # secure DDS, bound sockets, duplicate gripper ids).
 add_executable(spg-telemetry-scenarios scenario.cpp test_stream.cpp test_late_and_config.cpp
   test_daemon.cpp daemon_scenario.cpp sockets.cpp test_security.cpp test_confinement.cpp
-  test_duplicate.cpp)
+  test_duplicate.cpp test_slow_output.cpp)
 target_link_libraries(spg-telemetry-scenarios PRIVATE spg_dds_test_common GTest::gtest_main
   spg_warnings)
 target_compile_definitions(spg-telemetry-scenarios PRIVATE

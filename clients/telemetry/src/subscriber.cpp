@@ -21,6 +21,9 @@ namespace {
 
 using spg::dds::DdsEntity;
 constexpr int kMaxTake = 64;
+/// Lines a stream holds for the main thread at most (about 10 s of state at 1 kHz): with stdout
+/// blocked (a paused pager), further lines are counted and dropped, not kept without bound.
+constexpr std::size_t kMaxPendingLines = 10000;
 using Clock = std::chrono::steady_clock;
 
 /// What the readers' listeners share with the main thread.
@@ -41,7 +44,8 @@ struct Stream {
   std::mutex mutex;  // stats and lines: the listener writes them, the main thread reads them
   StreamStats stats;
   std::vector<std::string> lines;
-  DdsEntity topic, reader;  // declared last: the reader, and with it its listener, goes first
+  uint64_t lines_dropped = 0;  ///< since the main thread last printed
+  DdsEntity topic, reader;     // declared last: the reader, and with it its listener, goes first
   Stream(std::string n, Shared* sh) : name(n), shared(sh), stats(std::move(n)) {}
 };
 
@@ -135,7 +139,11 @@ int drain_locked(Stream* s, dds_entity_t reader) {
     s->shared->total.fetch_add(1);
     s->stats.add(gid, seq, lat);
     if (!line.empty()) {
-      s->lines.push_back(std::move(line));
+      if (s->lines.size() < kMaxPendingLines) {
+        s->lines.push_back(std::move(line));
+      } else {
+        ++s->lines_dropped;
+      }
     }
   }
   dds_return_loan(reader, samples, n);
@@ -198,13 +206,19 @@ bool make_reader(dds_entity_t pp, Stream* s, std::string* error) {
 void print_lines(const std::vector<std::unique_ptr<Stream>>& streams) {
   for (const auto& s : streams) {
     std::vector<std::string> lines;
+    uint64_t dropped = 0;
     {
       const std::lock_guard<std::mutex> lock(s->mutex);
       lines.swap(s->lines);
+      std::swap(dropped, s->lines_dropped);
     }
     for (const std::string& line : lines) {
       std::fputs(line.c_str(), stdout);
       std::fputc('\n', stdout);
+    }
+    if (dropped > 0) {
+      std::fprintf(stderr, "spg-telemetry: %s: %llu lines not printed (output too slow)\n",
+                   s->name.c_str(), static_cast<unsigned long long>(dropped));
     }
   }
 }
