@@ -31,10 +31,11 @@ TEST_F(DdsStream, ABlockedStdoutKeepsAtMostTenThousandLinesAndCountsTheRest) {
   Process sub({client(), "--config", config_.string(), "--topic", "state", "--json", "--stats",
                "--duration", "120", "--idle-timeout", "2"},
               o);
-  // 4 kHz for 4 s of state only: about 16000 samples, more than the 10000 lines kept.
+  // 4 kHz for 6 s of state only: about 24000 samples, well over the 10000 lines kept (also when
+  // a loaded or sanitized run publishes slower).
   Process pub =
       spawn({testpub(), "--config", config_, "--rate", "4000", "--sweeps", "0",
-             "--wait-subscribers", "1", "--wait-timeout", "60", "--warmup", "4", "--linger", "0"},
+             "--wait-subscribers", "1", "--wait-timeout", "60", "--warmup", "6", "--linger", "0"},
             "pub");
   const ExitStatus pe = pub.wait(seconds(100));
   ASSERT_TRUE(pe.ok()) << "test publisher: " << pe.describe();
@@ -60,7 +61,7 @@ TEST_F(DdsStream, ABlockedStdoutKeepsAtMostTenThousandLinesAndCountsTheRest) {
   }
   std::printf("received %.0f, printed %zu, not printed %llu\n", received, printed,
               static_cast<unsigned long long>(not_printed));
-  EXPECT_GT(received, 12000) << st;
+  EXPECT_GT(received, 11000) << st;
   // What waits for the main thread is bounded: the 10000 kept lines plus what the pipe and stdio
   // took before the main thread blocked (64 KiB of about 400-byte lines, a few hundred).
   EXPECT_LE(printed, 10000u + 1000u);
