@@ -66,7 +66,11 @@ TEST(SpgdCamera, ACameraLostMidSweepIsUnavailableOnGrpcAndDdsThenRecovers) {
   cell.start_peer();
   ASSERT_TRUE(eventually([&] { return c.get_state().state().driver_state() == "ACTIVE"; }, 30s))
       << c.get_state().state().DebugString() << cell.spgd_log();
-  EXPECT_NE(cell.spgd_log().find("driver recovered after"), std::string::npos);
+  // The supervisor logs the recovery just after the driver is active again, so GetState can see
+  // ACTIVE a moment before the line is in the log (seen once under ASan).
+  EXPECT_TRUE(eventually(
+      [&] { return cell.spgd_log().find("driver recovered after") != std::string::npos; }, 10s))
+      << cell.spgd_log();
   v1::SenseStiffnessRequest again;
   for (double p : {0.0, 50.0, 100.0}) {
     again.add_pressures_kpa(p);
